@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <spdlog/logger.h>
+
+namespace rc2d::agent {
+
+/// A named logger writing to stderr (so stdout stays clean for --json output). Components take
+/// a logger as a parameter; this is only called at the composition root.
+/// level: "trace", "debug", "info", "warn", "error", "off".
+std::shared_ptr<spdlog::logger> makeLogger(const std::string& name, const std::string& level);
+
+}  // namespace rc2d::agent

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "worldmodel/params/player_type.h"
+#include "worldmodel/params/server_params.h"
+
+namespace rc2d::physics {
+
+/// The constant part of the simulation (MuJoCo's mjModel): server parameters and the player
+/// types, with each type's derived values computed once. Passed to every physics function.
+struct Model {
+    params::ServerParams server = params::ServerParams::v19Defaults();
+    std::vector<params::PlayerType> types;       ///< index = type id
+    std::vector<params::DerivedType> derived;    ///< derived[i] belongs to types[i]
+
+    /// Model with only type 0 from the given server parameters.
+    static Model withDefaultType(const params::ServerParams& sp);
+    /// Model from explicit types (e.g. the 18 (player_type ...) lines of a handshake).
+    static Model withTypes(const params::ServerParams& sp, std::vector<params::PlayerType> types);
+    /// A copy with every noise source off (ball_rand = player_rand = kick_rand = 0, wind off,
+    /// every type's kick_rand 0): the benchmark's noise-free setting.
+    Model noiseFree() const;
+};
+
+}  // namespace rc2d::physics
