@@ -11,7 +11,8 @@ foreach(layer protocol udp worldmodel valuefn skills learning replay)
   endif()
 endforeach()
 
-file(GLOB RC2D_AGENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB RC2D_AGENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/team/*.cpp)
 rc2d_library(agent SOURCES ${RC2D_AGENT_SOURCES} PUBLIC_LINK ${RC2D_AGENT_LINK})
 
 file(GLOB RC2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
