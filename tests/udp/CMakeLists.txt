@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+rc2d_test(test_udp_client LABEL net SOURCES udp_client_test.cpp LIBS rc2d::udp)
