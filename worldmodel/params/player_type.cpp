@@ -39,8 +39,10 @@ DerivedType deriveType(const ServerParams& sp, const PlayerType& type) {
         std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
     // Terminal displacement per cycle while dashing: v = a + decay*v  =>  v = a/(1-decay); the
     // server clamps the speed after the acceleration (MPObject::_inc), so cap at speed_max.
-    d.speed_max_reached = sp.max_dash_power * type.dash_power_rate * type.effort_max /
-                          (1.0 - type.player_decay);
+    // HeteroPlayer::HeteroPlayer accepts a type only if this value lies in
+    // (player_speed_max_min - EPS, player_speed_max + EPS); it uses maxpower, not max_dash_power.
+    d.speed_max_reached =
+        sp.maxpower * type.dash_power_rate * type.effort_max / (1.0 - type.player_decay);
     d.real_speed_max = std::min(type.player_speed_max, d.speed_max_reached);
     d.catchable_area_l_max = sp.catchable_area_l * type.catchable_area_l_stretch;
     d.catchable_area_l_min = sp.catchable_area_l * (2.0 - type.catchable_area_l_stretch);
