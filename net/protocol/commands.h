@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "net/protocol/messages.h"
 #include "worldmodel/physics/command.h"
@@ -33,10 +34,12 @@ struct ChangeFocus {
     double dir_deg = 0.0;
     bool operator==(const ChangeFocus&) const = default;
 };
-/// (say MSG) or (say "MSG"). The server allows [0-9A-Za-z().+-*/?<>_ ] and <= say_msg_size.
+/// (say "MSG") or (say MSG). The server allows [0-9A-Za-z().+-*/?<>_ ] and <= say_msg_size.
+/// Quoted is the default: the unquoted form is lexed up to the datagram's last ')', so any
+/// command after it in the same datagram would be swallowed into the message.
 struct Say {
     std::string message;
-    bool quoted = false;
+    bool quoted = true;
     bool operator==(const Say&) const = default;
 };
 /// (attentionto TEAM UNUM); TEAM is our|opp|l|r|left|right or a team name.
@@ -130,8 +133,17 @@ std::string serializeCommands(std::span<const Command> commands);
 /// The physics part of a cycle's commands (body + turn_neck) as wire commands.
 std::string serializeCommands(const physics::PlayerCommands& commands);
 
+/// Which grammar a command text is read with: the init port's (init/reconnect only) or the
+/// connected player's (everything else; a second init is an illegal_command_form there).
+enum class CommandGrammar : std::uint8_t { Player, InitPort };
+
 /// Parses one command text as the server's grammar would (for tests, replay and scripted
-/// peers). Returns an error for anything the server would answer (error illegal_command_form).
-ParseResult<Command> parseCommand(std::string_view text);
+/// peers). Returns an error for anything the server answers with (error illegal_command_form),
+/// and also for overflowing numbers such as 1e400 (the server takes them as inf).
+ParseResult<Command> parseCommand(std::string_view text,
+                                  CommandGrammar grammar = CommandGrammar::Player);
+/// Parses a whole datagram of commands ("(dash 50)(turn 30)"), in order.
+ParseResult<std::vector<Command>> parseCommands(std::string_view text,
+                                                CommandGrammar grammar = CommandGrammar::Player);
 
 }  // namespace rc2d::net

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// Play-mode names (rcssserver types.h PLAYMODE_STRINGS order) and referee message splitting
+// (referee.cpp / stadium.cpp sendRefereeAudio names).
+#include <array>
+#include <charconv>
+#include <string>
+
+#include "net/protocol/messages.h"
+#include "net/protocol/parser.h"
+
+namespace rc2d::net {
+namespace {
+
+constexpr std::array<std::string_view, 54> kPlayModeNames = {
+    "",
+    "before_kick_off", "time_over", "play_on", "kick_off_l", "kick_off_r", "kick_in_l",
+    "kick_in_r", "free_kick_l", "free_kick_r", "corner_kick_l", "corner_kick_r", "goal_kick_l",
+    "goal_kick_r", "goal_l", "goal_r", "drop_ball", "offside_l", "offside_r", "penalty_kick_l",
+    "penalty_kick_r", "first_half_over", "pause", "human_judge", "foul_charge_l",
+    "foul_charge_r", "foul_push_l", "foul_push_r", "foul_multiple_attack_l",
+    "foul_multiple_attack_r", "foul_ballout_l", "foul_ballout_r", "back_pass_l", "back_pass_r",
+    "free_kick_fault_l", "free_kick_fault_r", "catch_fault_l", "catch_fault_r",
+    "indirect_free_kick_l", "indirect_free_kick_r", "penalty_setup_l", "penalty_setup_r",
+    "penalty_ready_l", "penalty_ready_r", "penalty_taken_l", "penalty_taken_r",
+    "penalty_miss_l", "penalty_miss_r", "penalty_score_l", "penalty_score_r",
+    "illegal_defense_l", "illegal_defense_r", "goalie_catch_ball_l", "goalie_catch_ball_r",
+};
+static_assert(kPlayModeNames.size() == static_cast<std::size_t>(PlayMode::GoalieCatchBallR) + 1);
+
+std::optional<Side> sideChar(char c) {
+    if (c == 'l') return Side::Left;
+    if (c == 'r') return Side::Right;
+    return std::nullopt;
+}
+
+bool allDigits(std::string_view s) {
+    if (s.empty()) return false;
+    for (char c : s)
+        if (c < '0' || c > '9') return false;
+    return true;
+}
+
+int toInt(std::string_view s) {
+    int v = 0;
+    std::from_chars(s.data(), s.data() + s.size(), v);
+    return v;
+}
+
+}  // namespace
+
+std::string ParseError::describe() const {
+    return "at byte " + std::to_string(pos) + ": " + message;
+}
+
+PlayMode playModeFromString(std::string_view name) {
+    if (name.empty()) return PlayMode::Unknown;
+    for (std::size_t i = 1; i < kPlayModeNames.size(); ++i)
+        if (kPlayModeNames[i] == name) return static_cast<PlayMode>(i);
+    return PlayMode::Unknown;
+}
+
+std::string_view playModeName(PlayMode mode) {
+    const auto i = static_cast<std::size_t>(mode);
+    return i < kPlayModeNames.size() ? kPlayModeNames[i] : std::string_view{};
+}
+
+RefereeMessage parseRefereeMessage(std::string_view text) {
+    using Kind = RefereeMessage::Kind;
+    RefereeMessage r;
+    r.text = std::string(text);
+    auto withSide = [&](std::string_view prefix) -> bool {
+        // "<prefix>l" or "<prefix>r" exactly.
+        if (text.size() == prefix.size() + 1 && text.substr(0, prefix.size()) == prefix) {
+            r.side = sideChar(text.back());
+            return r.side.has_value();
+        }
+        return false;
+    };
+    if (text == "half_time") { r.kind = Kind::HalfTime; return r; }
+    if (text == "time_up") { r.kind = Kind::TimeUp; return r; }
+    if (text == "time_up_without_a_team") { r.kind = Kind::TimeUpWithoutATeam; return r; }
+    if (text == "time_extended") { r.kind = Kind::TimeExtended; return r; }
+    if (text == "penalty_draw") { r.kind = Kind::PenaltyDraw; return r; }
+    if (withSide("penalty_winner_")) { r.kind = Kind::PenaltyWinner; return r; }
+    if (withSide("foul_")) { r.kind = Kind::Foul; return r; }
+    if (withSide("goalie_catch_ball_")) {
+        // Announced when the goalie catches; the mode itself becomes free_kick_l/r.
+        r.kind = Kind::GoalieCatch;
+        r.play_mode = r.side == Side::Left ? PlayMode::GoalieCatchBallL : PlayMode::GoalieCatchBallR;
+        return r;
+    }
+    // goal_l_N / goal_r_N: the after-goal mode, announced with the scorer's new score.
+    if (text.size() > 7 && text.substr(0, 5) == "goal_" && text[6] == '_' &&
+        sideChar(text[5]) && allDigits(text.substr(7))) {
+        r.kind = Kind::Goal;
+        r.side = sideChar(text[5]);
+        r.score = toInt(text.substr(7));
+        r.play_mode = r.side == Side::Left ? PlayMode::AfterGoalL : PlayMode::AfterGoalR;
+        return r;
+    }
+    for (const auto& [prefix, card] : {std::pair{std::string_view("yellow_card_"), Card::Yellow},
+                                       std::pair{std::string_view("red_card_"), Card::Red}}) {
+        if (text.size() > prefix.size() + 2 && text.substr(0, prefix.size()) == prefix &&
+            sideChar(text[prefix.size()]) && text[prefix.size() + 1] == '_' &&
+            allDigits(text.substr(prefix.size() + 2))) {
+            r.kind = Kind::Card;
+            r.card = card;
+            r.side = sideChar(text[prefix.size()]);
+            r.unum = toInt(text.substr(prefix.size() + 2));
+            return r;
+        }
+    }
+    const PlayMode pm = playModeFromString(text);
+    if (pm != PlayMode::Unknown) {
+        r.kind = Kind::PlayMode;
+        r.play_mode = pm;
+        const char last = text.back();
+        if (text.size() > 2 && text[text.size() - 2] == '_') r.side = sideChar(last);
+        return r;
+    }
+    r.kind = Kind::Other;
+    return r;
+}
+
+}  // namespace rc2d::net
