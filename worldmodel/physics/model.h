@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "worldmodel/geom/vec2.h"
 #include "worldmodel/params/player_type.h"
 #include "worldmodel/params/server_params.h"
 
@@ -14,6 +15,11 @@ struct Model {
     params::ServerParams server = params::ServerParams::v19Defaults();
     std::vector<params::PlayerType> types;       ///< index = type id
     std::vector<params::DerivedType> derived;    ///< derived[i] belongs to types[i]
+    /// Weather::init(): the wind vector polar(wind_force, wind_dir) and its random part.
+    /// wind_none gives zero; wind_random (a start-up draw in the server) is not modelled and
+    /// also gives zero. MPObject::wind() is skipped entirely while wind_rand < 1e-10.
+    geom::Vec2 wind;
+    double wind_rand = 0.0;
 
     /// Model with only type 0 from the given server parameters.
     static Model withDefaultType(const params::ServerParams& sp);

@@ -16,6 +16,7 @@ struct BallState {
     Vec2 pos;    ///< m
     Vec2 vel;    ///< m/cycle, post-decay
     Vec2 accel;  ///< m/cycle^2, pending, applied and cleared by the next step
+    int holder = -1;  ///< index of the goalie holding the ball (Stadium::M_ball_catcher), -1 none
 };
 
 /// Which team a player is on; matters only for the slowness_on_top factors and play modes.
@@ -39,6 +40,7 @@ struct PlayerState {
     bool goalie = false;
     int tackle_cycles = 0;       ///< remaining tackle freeze (body slot blocked while > 0)
     int catch_ban = 0;           ///< goalie catch ban cycles
+    int goalie_moves = 0;        ///< (move) commands used since the last catch
     bool collided_ball = false;  ///< collision flags of the last step
     bool collided_player = false;
     bool collided_post = false;

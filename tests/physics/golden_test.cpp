@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// Golden tests: every record of the real-server noise-free traces, replayed through the model
+// from its recorded `before` with its recorded command, must give the recorded `after` within
+// the print precision of the trace (tolerances and their derivation: trace/replay.cpp
+// toleranceFor: 6 significant digits = 5e-6 relative per printed input; chained steps
+// inherit that from `before`, so the bound is 1e-5 x the magnitudes involved).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "worldmodel/trace/replay.h"
+
+namespace rc2d::trace {
+namespace {
+
+const std::string kDir = std::string(RC2D_TEST_DATA_DIR) + "/physics/";
+
+physics::Model modelFor(const std::string& trace_path) {
+    auto hs = loadHandshake(handshakePathFor(trace_path));
+    EXPECT_TRUE(std::holds_alternative<Handshake>(hs));
+    const auto& h = std::get<Handshake>(hs);
+    EXPECT_EQ(h.types.size(), 18u);
+    return physics::Model::withTypes(h.server, h.types);
+}
+
+Trace load(const std::string& path) {
+    auto t = loadTrace(path);
+    if (auto* e = std::get_if<Error>(&t)) ADD_FAILURE() << path << ":" << e->line << ": " << e->message;
+    return std::get<Trace>(t);
+}
+
+void printReport(const ReplayReport& rep) {
+    for (std::size_t i = 0; i < kQuantityCount; ++i) {
+        const auto& s = rep.stats[i];
+        std::printf("%-11s max %.3g mean %.3g n %d worst_ratio %.3f (line %d) violations %d\n",
+                    std::string(quantityName(static_cast<Quantity>(i))).c_str(), s.max_abs, s.mean(), s.count,
+                    s.worst_ratio, s.worst_line, s.violations);
+    }
+}
+
+void expectWithinPrecision(const std::string& file, std::size_t expected_records) {
+    const Trace t = load(kDir + file);
+    ASSERT_EQ(t.records.size(), expected_records);
+    const physics::Model model = modelFor(kDir + file);
+    const ReplayReport rep = replayTrace(t, model, 7);
+    printReport(rep);
+    EXPECT_EQ(rep.records, static_cast<int>(expected_records));
+    for (std::size_t i = 0; i < kQuantityCount; ++i) {
+        const auto& s = rep.stats[i];
+        EXPECT_EQ(s.count, static_cast<int>(expected_records));
+        EXPECT_EQ(s.violations, 0) << quantityName(static_cast<Quantity>(i)) << ": worst error "
+                                   << s.worst_ratio << "x the tolerance at line " << s.worst_line;
+    }
+}
+
+TEST(GoldenPhysics, NoiseFreeTraceWithinPrintPrecision) { expectWithinPrecision("noisefree.jsonl", 2904); }
+
+TEST(GoldenPhysics, GoalieCatchTraceWithinPrintPrecision) { expectWithinPrecision("goalie_catch.jsonl", 41); }
+
+}  // namespace
+}  // namespace rc2d::trace
