@@ -1,0 +1,283 @@
+// SPDX-License-Identifier: MIT
+// Game log reader for the text formats ULG4, ULG5 and ULG6. The layouts follow rcssserver's
+// monitor serializers (serializermonitor.cpp): log version N uses SerializerMonitorStdv(N-1)
+// (Logger::open), and DispSenderLoggerV4::sendShow writes, per player,
+//   ((side unum) type state x y vx vy body neck [px py] (v h|l width) [(fp dist dir)]
+//    (s stamina effort recovery [capacity]) [(f side unum)] (c counts...))
+// where (fp ...) and the 12th count exist from v6 and capacity from v5.
+#include <string>
+#include <string_view>
+
+#include "replay/game_log.h"
+#include "replay/sexp_cursor.h"
+#include "worldmodel/params/param_io.h"
+
+namespace rc2d::replay {
+
+const PlayerFrame* Frame::find(physics::Side side, int unum) const {
+    for (const auto& p : players) {
+        if (p.side == side && p.unum == unum) return &p;
+    }
+    return nullptr;
+}
+
+namespace {
+
+std::string at(const SexpCursor& c, std::string_view what) {
+    return std::string(what) + " at column " + std::to_string(c.pos() + 1);
+}
+
+std::optional<physics::Side> sideOf(std::string_view s) {
+    if (s == "l") return physics::Side::Left;
+    if (s == "r") return physics::Side::Right;
+    return std::nullopt;
+}
+
+// Reads n numbers into out[0..n).
+bool numbers(SexpCursor& c, double* out, int n) {
+    for (int i = 0; i < n; ++i) {
+        const auto v = c.number();
+        if (!v) return false;
+        out[i] = *v;
+    }
+    return true;
+}
+
+std::optional<std::string> parsePlayer(SexpCursor& c, int version, PlayerFrame& p) {
+    // "(" already consumed by the caller; next is "(l 1)".
+    if (!c.expect('(')) return at(c, "expected '(' before the player id");
+    const auto side = c.word();
+    const auto s = side ? sideOf(*side) : std::nullopt;
+    if (!s) return at(c, "expected player side l or r");
+    p.side = *s;
+    const auto unum = c.integer();
+    if (!unum || *unum < 1 || *unum > 11) return at(c, "expected a uniform number 1..11");
+    p.unum = static_cast<int>(*unum);
+    if (!c.expect(')')) return at(c, "expected ')' after the player id");
+    const auto type = c.integer();
+    if (!type || *type < 0) return at(c, "expected the player type");
+    p.type = static_cast<int>(*type);
+    const auto state = c.integer();
+    if (!state || *state < 0) return at(c, "expected the player state word");
+    p.state = static_cast<std::uint32_t>(*state);
+    double v[6];
+    if (!numbers(c, v, 6)) return at(c, "expected x y vx vy body neck");
+    p.pos = {v[0], v[1]};
+    p.vel = {v[2], v[3]};
+    p.body_deg = v[4];
+    p.neck_deg = v[5];
+    if (!c.peek('(')) {  // the arm target, printed only while pointing
+        double a[2];
+        if (!numbers(c, a, 2)) return at(c, "expected the pointing target or '('");
+        p.point_to = Vec2{a[0], a[1]};
+    }
+    bool seen_stamina = false;
+    bool seen_counts = false;
+    while (c.expect('(')) {
+        const auto tag = c.word();
+        if (!tag) return at(c, "expected a player sub-item tag");
+        if (*tag == "v") {
+            const auto q = c.word();
+            const auto w = c.number();
+            if (!q || (*q != "h" && *q != "l") || !w) return at(c, "bad view mode (v h|l width)");
+            p.high_quality = *q == "h";
+            p.view_width_deg = *w;
+        } else if (*tag == "fp") {
+            double f[2];
+            if (!numbers(c, f, 2)) return at(c, "bad focus point (fp dist dir)");
+            p.focus_dist = f[0];
+            p.focus_dir_deg = f[1];
+        } else if (*tag == "s") {
+            double st[4];
+            const int n = version >= 5 ? 4 : 3;
+            if (!numbers(c, st, n)) {
+                return at(c, version >= 5 ? "bad stamina (s stamina effort recovery capacity)"
+                                          : "bad stamina (s stamina effort recovery)");
+            }
+            p.stamina = st[0];
+            p.effort = st[1];
+            p.recovery = st[2];
+            if (n == 4) p.capacity = st[3];
+            seen_stamina = true;
+        } else if (*tag == "f") {
+            const auto fs = c.word();
+            const auto fsd = fs ? sideOf(*fs) : std::nullopt;
+            const auto fu = c.integer();
+            if (!fsd || !fu) return at(c, "bad attention target (f side unum)");
+            p.attention_side = *fsd;
+            p.attention_unum = static_cast<int>(*fu);
+        } else if (*tag == "c") {
+            const int n = version >= 6 ? 12 : 11;
+            for (int i = 0; i < n; ++i) {
+                const auto k = c.integer();
+                if (!k) return at(c, "expected " + std::to_string(n) + " command counts");
+                p.counts[static_cast<std::size_t>(i)] = static_cast<int>(*k);
+            }
+            p.n_counts = n;
+            seen_counts = true;
+        } else {
+            return at(c, "unknown player sub-item '" + std::string(*tag) + "'");
+        }
+        if (!c.expect(')')) return at(c, "expected ')' closing (" + std::string(*tag) + " ...)");
+    }
+    if (!seen_stamina) return at(c, "player without (s ...) stamina");
+    if (!seen_counts) return at(c, "player without (c ...) counts");
+    if (!c.expect(')')) return at(c, "expected ')' closing the player");
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> parseShowLine(std::string_view line, int version, Frame& frame) {
+    SexpCursor c(line);
+    if (!c.expect('(')) return at(c, "expected '('");
+    const auto tag = c.word();
+    if (!tag || *tag != "show") return at(c, "expected 'show'");
+    const auto t = c.integer();
+    if (!t) return at(c, "expected the show time");
+    frame.time = static_cast<int>(*t);
+    // ((b) x y vx vy)
+    if (!c.expect('(') || !c.expect('(') || c.word() != std::optional<std::string_view>("b") ||
+        !c.expect(')')) {
+        return at(c, "expected the ball ((b) x y vx vy)");
+    }
+    double b[4];
+    if (!numbers(c, b, 4)) return at(c, "expected ball x y vx vy");
+    frame.ball.pos = {b[0], b[1]};
+    frame.ball.vel = {b[2], b[3]};
+    if (!c.expect(')')) return at(c, "expected ')' closing the ball");
+    frame.players.clear();
+    while (c.expect('(')) {
+        PlayerFrame p;
+        if (auto err = parsePlayer(c, version, p)) return err;
+        frame.players.push_back(p);
+    }
+    if (!c.expect(')')) return at(c, "expected ')' closing the show");
+    if (!c.atEnd()) return at(c, "unexpected text after the show");
+    return std::nullopt;
+}
+
+namespace {
+
+// Handles one non-show line; returns an error message or nullopt.
+std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, PlayMode& mode,
+                                          int& score_l, int& score_r) {
+    SexpCursor c(line);
+    if (!c.expect('(')) return at(c, "expected '('");
+    const auto tag = c.word();
+    if (!tag) return at(c, "expected a line tag");
+    if (*tag == "playmode") {
+        const auto t = c.integer();
+        const auto m = c.word();
+        const auto pm = m ? playModeFromString(*m) : std::nullopt;
+        if (!t || !pm) return at(c, "bad (playmode T mode)");
+        mode = *pm;
+    } else if (*tag == "team") {
+        const auto t = c.integer();
+        const auto l = c.word();
+        const auto r = c.word();
+        const auto sl = c.integer();
+        const auto sr = c.integer();
+        if (!t || !l || !r || !sl || !sr) return at(c, "bad (team T left right score_l score_r)");
+        log.team_l = *l;
+        log.team_r = *r;
+        score_l = static_cast<int>(*sl);
+        score_r = static_cast<int>(*sr);
+        // Penalty shoot-out counts may follow; they are not needed for replay.
+        while (c.integer()) {
+        }
+    } else if (*tag == "msg") {
+        const auto t = c.integer();
+        const auto board = c.integer();
+        const auto text = c.quoted();
+        if (!t || !board || !text) return at(c, "bad (msg T board \"text\")");
+        log.messages.push_back({static_cast<int>(*t), static_cast<int>(*board), std::string(*text)});
+    } else if (*tag == "server_param") {
+        const auto rep = params::parseServerParamMessage(line, log.server);
+        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
+        log.has_server_param = true;
+        return std::nullopt;
+    } else if (*tag == "player_param") {
+        const auto rep = params::parsePlayerParamMessage(line, log.player_params);
+        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
+        return std::nullopt;
+    } else if (*tag == "player_type") {
+        params::PlayerType type;
+        const auto rep = params::parsePlayerTypeMessage(line, type);
+        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
+        if (type.id < 0 || type.id > 63) return std::string("player_type id out of range");
+        if (log.types.size() <= static_cast<std::size_t>(type.id)) {
+            log.types.resize(static_cast<std::size_t>(type.id) + 1);
+        }
+        log.types[static_cast<std::size_t>(type.id)] = type;
+        return std::nullopt;
+    } else {
+        // Lines a newer server might add (e.g. team_graphic): skip, but they must be balanced.
+        SexpCursor whole(line);
+        if (!whole.skipItem() || !whole.atEnd()) return at(whole, "unbalanced brackets");
+        return std::nullopt;
+    }
+    if (!c.expect(')')) return at(c, "expected ')' closing the line");
+    if (!c.atEnd()) return at(c, "unexpected text after the line");
+    return std::nullopt;
+}
+
+}  // namespace
+
+ReadResult<GameLog> readGameLog(const std::string& path) {
+    ReadResult<GameLog> result;
+    GameLog& log = result.value;
+    LineSource src(path);
+    if (!src.ok()) {
+        result.error = src.error();
+        return result;
+    }
+    std::string line;
+    if (!src.next(line)) {
+        result.error = src.error() ? src.error() : LogError{0, "empty file"};
+        return result;
+    }
+    if (line.size() != 4 || line.compare(0, 3, "ULG") != 0 || line[3] < '4' || line[3] > '6') {
+        // v1-v3 are binary; JSON logs (version -1) are not supported either.
+        result.error = LogError{1, "not a text game log of version 4, 5 or 6 (first line '" +
+                                       line.substr(0, 16) + "')"};
+        return result;
+    }
+    log.version = line[3] - '0';
+    PlayMode mode = PlayMode::Null;
+    int score_l = 0, score_r = 0;
+    while (src.next(line)) {
+        if (line.empty()) continue;
+        if (line.compare(0, 6, "(show ") == 0) {
+            Frame f;
+            if (auto err = parseShowLine(line, log.version, f)) {
+                result.error = LogError{src.lineNumber(), *err};
+                return result;
+            }
+            f.line = src.lineNumber();
+            f.mode = mode;
+            f.score_l = score_l;
+            f.score_r = score_r;
+            if (!log.frames.empty()) {
+                const Frame& prev = log.frames.back();
+                if (f.time < prev.time) {
+                    result.error = LogError{src.lineNumber(),
+                                            "show time " + std::to_string(f.time) +
+                                                " goes back from " + std::to_string(prev.time)};
+                    return result;
+                }
+                // Shows are written every step except before_kick_off; during stoppages the
+                // time stands still, so the k-th show of a time is stoppage cycle k.
+                f.stoppage = f.time == prev.time ? prev.stoppage + 1 : 0;
+            }
+            log.frames.push_back(std::move(f));
+        } else if (auto err = parseOtherLine(line, log, mode, score_l, score_r)) {
+            result.error = LogError{src.lineNumber(), *err};
+            return result;
+        }
+    }
+    if (src.error()) result.error = src.error();
+    return result;
+}
+
+}  // namespace rc2d::replay

@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: MIT
+// Text log (.rcl) reader. Logger::writeTextLog prefixes every line with
+// "time,stoppage<TAB>"; received client messages are "Recv NAME: MESSAGE" where NAME is
+// TEAM_UNUM for players and TEAM_Coach for online coaches. The client command grammar is
+// player_command_parser.ypp (rcssserver 19).
+#include <algorithm>
+#include <charconv>
+
+#include "replay/sexp_cursor.h"
+#include "replay/text_log.h"
+
+namespace rc2d::replay {
+
+physics::PlayerCommands PlayerCycleCommands::effective(bool move_allowed) const {
+    physics::PlayerCommands pc;
+    for (const auto& b : body) {
+        // Player::move returns without taking the slot when moving is not allowed.
+        if (std::holds_alternative<physics::Move>(b) && !move_allowed) continue;
+        pc.body = b;
+        break;
+    }
+    if (!turn_necks.empty()) pc.turn_neck_deg = turn_necks.front();
+    return pc;
+}
+
+const PlayerCycleCommands* TextLog::find(int time, int stoppage, std::string_view team,
+                                         int unum) const {
+    const auto it = std::lower_bound(cycles.begin(), cycles.end(), std::pair{time, stoppage},
+                                     [](const CycleCommands& c, const std::pair<int, int>& k) {
+                                         return std::pair{c.time, c.stoppage} < k;
+                                     });
+    if (it == cycles.end() || it->time != time || it->stoppage != stoppage) return nullptr;
+    for (const auto& p : it->players) {
+        if (p.unum == unum && p.team == team) return &p;
+    }
+    return nullptr;
+}
+
+namespace {
+
+// One command "(name args...)"; c is positioned after "(name".
+bool parseCommand(std::string_view name, SexpCursor& c, PlayerCycleCommands& out) {
+    if (name == "dash") {
+        if (c.peek('(')) {  // bipedal (dash (l P D) (r P D))
+            physics::BipedalDash bd;
+            while (c.expect('(')) {
+                const auto leg = c.word();
+                const auto p = c.number();
+                const auto d = c.number();
+                if (!leg || !p || !d || !c.expect(')')) return false;
+                if (*leg == "l") bd.left = physics::Dash{*p, *d};
+                else if (*leg == "r") bd.right = physics::Dash{*p, *d};
+                else return false;
+            }
+            out.body.emplace_back(bd);
+            return true;
+        }
+        const auto p = c.number();
+        if (!p) return false;
+        const auto d = c.number();
+        out.body.emplace_back(physics::Dash{*p, d.value_or(0.0)});
+        return true;
+    }
+    if (name == "turn") {
+        const auto m = c.number();
+        if (!m) return false;
+        out.body.emplace_back(physics::Turn{*m});
+        return true;
+    }
+    if (name == "turn_neck") {
+        const auto m = c.number();
+        if (!m) return false;
+        out.turn_necks.push_back(*m);
+        return true;
+    }
+    if (name == "kick") {
+        const auto p = c.number();
+        const auto d = c.number();
+        if (!p || !d) return false;
+        out.body.emplace_back(physics::Kick{*p, *d});
+        return true;
+    }
+    if (name == "tackle") {
+        const auto a = c.number();
+        if (!a) return false;
+        bool foul = false;
+        if (const auto w = c.word()) {
+            if (*w == "on" || *w == "true") foul = true;
+            else if (*w != "off" && *w != "false") return false;
+        }
+        out.body.emplace_back(physics::Tackle{*a, foul});
+        return true;
+    }
+    if (name == "catch") {
+        const auto d = c.number();
+        if (!d) return false;
+        out.body.emplace_back(physics::Catch{*d});
+        return true;
+    }
+    if (name == "move") {
+        const auto x = c.number();
+        const auto y = c.number();
+        if (!x || !y) return false;
+        out.body.emplace_back(physics::Move{*x, *y});
+        return true;
+    }
+    if (name == "done") {
+        out.done = true;
+        return true;
+    }
+    // Commands without physical effect (say, change_view, attentionto, ear, pointto, ...):
+    // their arguments are skipped below.
+    return true;
+}
+
+}  // namespace
+
+void parsePlayerMessage(std::string_view msg, PlayerCycleCommands& out) {
+    std::string_view rest = msg;
+    while (true) {
+        SexpCursor c(rest);
+        if (c.atEnd()) return;
+        if (!c.peek('(')) {
+            ++out.unparsed;  // garbage between commands: the server's parser rejects it too
+            return;
+        }
+        c.expect('(');
+        const auto name = c.word();
+        bool ok = name && parseCommand(*name, c, out);
+        // Skip whatever is left of this command (arguments of ignored commands).
+        while (ok && !c.peek(')')) {
+            if (!c.skipItem()) ok = false;
+        }
+        if (ok && c.expect(')')) {
+            rest = c.rest();
+            continue;
+        }
+        ++out.unparsed;
+        // Resynchronise after the balanced group the bad command started.
+        SexpCursor again(rest);
+        if (!again.skipItem()) return;
+        rest = again.rest();
+    }
+}
+
+namespace {
+
+bool parseStamp(std::string_view line, int& time, int& stoppage, std::string_view& body) {
+    const auto tab = line.find('\t');
+    if (tab == std::string_view::npos) return false;
+    const auto comma = line.find(',');
+    if (comma == std::string_view::npos || comma > tab) return false;
+    const auto r1 = std::from_chars(line.data(), line.data() + comma, time);
+    const auto r2 = std::from_chars(line.data() + comma + 1, line.data() + tab, stoppage);
+    if (r1.ec != std::errc() || r1.ptr != line.data() + comma || r2.ec != std::errc() ||
+        r2.ptr != line.data() + tab || time < 0 || stoppage < 0) {
+        return false;
+    }
+    body = line.substr(tab + 1);
+    return true;
+}
+
+}  // namespace
+
+ReadResult<TextLog> readTextLog(const std::string& path) {
+    ReadResult<TextLog> result;
+    TextLog& log = result.value;
+    LineSource src(path);
+    if (!src.ok()) {
+        result.error = src.error();
+        return result;
+    }
+    std::string line;
+    while (src.next(line)) {
+        if (line.empty()) continue;
+        int time = 0, stoppage = 0;
+        std::string_view body;
+        if (!parseStamp(line, time, stoppage, body)) {
+            result.error = LogError{src.lineNumber(),
+                                    "expected 'TIME,STOPPAGE<TAB>...' at the start of the line"};
+            return result;
+        }
+        if (!log.cycles.empty()) {
+            const auto& last = log.cycles.back();
+            if (std::pair{time, stoppage} < std::pair{last.time, last.stoppage}) {
+                result.error = LogError{src.lineNumber(), "time " + std::to_string(time) + "," +
+                                                              std::to_string(stoppage) +
+                                                              " goes back"};
+                return result;
+            }
+        }
+        constexpr std::string_view kRecv = "Recv ";
+        if (body.substr(0, 9) == "(referee ") {
+            const auto end = body.rfind(')');
+            if (end == std::string_view::npos || end < 9) {
+                result.error = LogError{src.lineNumber(), "unterminated (referee ...)"};
+                return result;
+            }
+            log.referee.push_back({time, stoppage, std::string(body.substr(9, end - 9))});
+            continue;
+        }
+        if (body.substr(0, kRecv.size()) != kRecv) {
+            ++log.other_lines;
+            continue;
+        }
+        const auto colon = body.find(": ");
+        if (colon == std::string_view::npos) {
+            result.error = LogError{src.lineNumber(), "expected 'Recv NAME: MESSAGE'"};
+            return result;
+        }
+        const std::string_view name = body.substr(kRecv.size(), colon - kRecv.size());
+        const auto us = name.rfind('_');
+        int unum = 0;
+        const auto r = us == std::string_view::npos
+                           ? std::from_chars_result{name.data(), std::errc::invalid_argument}
+                           : std::from_chars(name.data() + us + 1, name.data() + name.size(), unum);
+        if (us == std::string_view::npos || r.ec != std::errc() ||
+            r.ptr != name.data() + name.size() || unum < 1 || unum > 11) {
+            ++log.other_lines;  // coach (TEAM_Coach) or a trainer
+            continue;
+        }
+        const std::string_view team = name.substr(0, us);
+        if (log.cycles.empty() || log.cycles.back().time != time ||
+            log.cycles.back().stoppage != stoppage) {
+            log.cycles.push_back({time, stoppage, {}});
+        }
+        auto& players = log.cycles.back().players;
+        auto it = std::find_if(players.begin(), players.end(), [&](const PlayerCycleCommands& p) {
+            return p.unum == unum && p.team == team;
+        });
+        if (it == players.end()) {
+            players.push_back({});
+            it = players.end() - 1;
+            it->team = std::string(team);
+            it->unum = unum;
+        }
+        parsePlayerMessage(body.substr(colon + 2), *it);
+        ++log.player_lines;
+    }
+    if (src.error()) result.error = src.error();
+    return result;
+}
+
+}  // namespace rc2d::replay
