@@ -82,7 +82,7 @@ std::optional<physics::Kick> KickPlanner::kickFor(const SelfView& self, const Ba
     const double rate = kickRate(self, ball);
     if (rate <= 0.0) return std::nullopt;
     const double power = accel.norm() / rate;
-    if (power > sp.maxpower + 1e-6 || accel.norm() > sp.ball_accel_max + 1e-9) {
+    if (power > sp.maxpower * 1.0001 || accel.norm() > sp.ball_accel_max * 1.0001) {
         return std::nullopt;
     }
     const double dir = geom::radToDeg(geom::normalizeRad(accel.angleRad() - self.body_rad));

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include "agent/team/kick_planner.h"
+#include "team_fixture.h"
+
+namespace rc2d::agent {
+namespace {
+
+using test::defaultModel;
+using test::player;
+using test::playOnView;
+
+TEST(KickPlanner, KickRateMatchesTheServerTrace) {
+    // Model §5.1 (checked on a real server): player (-10,0) body 0, ball (-9.5,0),
+    // (kick 100 0) gives eff = 2.7 (1 - 0.25 * 0.115/0.7) = 2.58911.
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    SelfView s;
+    s.pos = {-10, 0};
+    BallView b;
+    b.pos = {-9.5, 0};
+    EXPECT_NEAR(kp.kickRate(s, b) * 100.0, 2.58911, 1e-5);
+    const auto k = kp.kickFor(s, b, {2.58911, 0.0});
+    ASSERT_TRUE(k);
+    EXPECT_NEAR(k->power, 100.0, 1e-3);
+    EXPECT_NEAR(k->dir_deg, 0.0, 1e-9);
+    EXPECT_FALSE(kp.kickFor(s, b, {2.7, 0.0}));  // more than one kick can give
+}
+
+TEST(KickPlanner, MaxSpeedAccountsForTheBallsVelocity) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    SelfView s;
+    s.pos = {-10, 0};
+    BallView b;
+    b.pos = {-9.5, 0};
+    b.vel = {1.0, 0.0};
+    const double a = kp.kickRate(s, b) * 100.0;
+    EXPECT_NEAR(kp.maxSpeedTowards(s, b, 0.0), 3.0, 1e-9);  // capped at ball_speed_max
+    EXPECT_NEAR(kp.maxSpeedTowards(s, b, geom::kPi), a - 1.0, 1e-9);
+    // Sideways: |s u - v| = a  =>  s = sqrt(a^2 - 1).
+    EXPECT_NEAR(kp.maxSpeedTowards(s, b, geom::kPi / 2), std::sqrt(a * a - 1.0), 1e-9);
+}
+
+TEST(KickPlanner, ShootsIntoAnEmptyGoalButNotThroughAWall) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 10, {38.0, 0.0}, {38.6, 0.0});
+    EXPECT_TRUE(kp.bestShot(v, {}));
+    for (int i = 0; i < 8; ++i) v.opponents.push_back(player(i + 1, {50.0, -7.0 + 2.0 * i}));
+    EXPECT_FALSE(kp.bestShot(v, {}));
+    KickOptions indirect;
+    indirect.allow_shoot = false;
+    v.opponents.clear();
+    EXPECT_FALSE(kp.bestShot(v, indirect));
+}
+
+TEST(KickPlanner, PassesToTheFreeTeammateNotTheMarkedOne) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 6, {0.0, 0.0}, {0.6, 0.0});
+    v.teammates.push_back(player(7, {10.0, -12.0}));  // free
+    v.teammates.push_back(player(8, {10.0, 12.0}));   // marked: an opponent on the line
+    v.opponents.push_back(player(5, {5.5, 6.5}));
+    v.opponents.push_back(player(4, {10.5, 11.0}));
+    const auto p = kp.bestPass(v, {});
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->receiver, 7);
+    EXPECT_EQ(p->kind, KickKind::Pass);
+    EXPECT_GE(p->margin, 1);
+}
+
+TEST(KickPlanner, NoPassToAnOffsideTeammate) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 6, {10.0, 0.0}, {10.6, 0.0});
+    v.teammates.push_back(player(9, {30.0, 5.0}));
+    KickOptions o;
+    o.offside_x = 25.0;
+    EXPECT_FALSE(kp.bestPass(v, o));
+    o.offside_x = 35.0;
+    EXPECT_TRUE(kp.bestPass(v, o));
+}
+
+TEST(KickPlanner, DribblesIntoSpaceAndClearsUnderPressure) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 9, {0.0, 0.0}, {0.6, 0.0});
+    const auto d = kp.bestDribble(v, {});
+    ASSERT_TRUE(d);
+    EXPECT_GT(d->target.x, 0.6);  // forwards, towards their goal
+    EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Dribble);
+    // Surrounded: every dribble loses the ball, there is no teammate: a clearance.
+    for (int i = 0; i < 8; ++i) {
+        v.opponents.push_back(player(i + 1, Vec2{0.6, 0.0} + Vec2::polar(1.6, i * geom::kPi / 4)));
+    }
+    EXPECT_FALSE(kp.bestDribble(v, {}));
+    EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Clear);
+}
+
+}  // namespace
+}  // namespace rc2d::agent

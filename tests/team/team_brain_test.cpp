@@ -1,0 +1,305 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <variant>
+
+#include "agent/team/team_brain.h"
+#include "team_fixture.h"
+
+namespace rc2d::agent {
+namespace {
+
+using test::defaultModel;
+using test::makeBrain;
+using test::player;
+using test::playOnView;
+
+template <class T>
+bool is(const TeamAction& a) {
+    return std::holds_alternative<T>(a.body);
+}
+
+TEST(TeamBrain, FastestTeammateChasesTheOthersKeepFormation) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 7, {-2.0, -10.0}, {0.0, -8.0});
+    v.teammates.push_back(player(6, {-13.0, 0.0}));
+    v.opponents.push_back(player(9, {15.0, -8.0}));
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "chase");
+    // A teammate right at the ball: we take our formation slot instead.
+    v.teammates.push_back(player(8, {0.0, -7.0}));
+    auto brain2 = makeBrain(m);
+    EXPECT_EQ(brain2.decide(v).intent, "formation");
+}
+
+TEST(TeamBrain, ShootsWhenAGoalIsLikely) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 10, {40.0, 2.0}, {40.5, 2.0});
+    v.opponents.push_back(player(1, {51.0, -3.0}, true));
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "shoot");
+    ASSERT_TRUE(is<physics::Kick>(a));
+    EXPECT_GT(std::get<physics::Kick>(a.body).power, 90.0);
+}
+
+TEST(TeamBrain, BeforeKickOffMovesToTheKickOffSpotOnBothSides) {
+    const auto m = defaultModel();
+    for (Side side : {Side::Left, Side::Right}) {
+        auto brain = makeBrain(m);
+        auto v = playOnView(m, 4, {-3.0 * 4, -37.0}, {0.0, 0.0});
+        v.time = 0;
+        v.side = side;
+        if (side == Side::Right) v.self.pos = {12.0, -37.0};
+        v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+        const auto a = brain.decide(v);
+        ASSERT_TRUE(is<physics::Move>(a));
+        // (move) is in the own-side frame for both teams (the server mirrors the right team).
+        EXPECT_EQ(std::get<physics::Move>(a.body), (physics::Move{-24.0, 6.0}));
+    }
+}
+
+TEST(TeamBrain, TheTeamWithoutKickOffStaysOutOfTheCentreCircle) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 10, {0.0, -37.0}, {0.0, 0.0});
+    v.time = 0;
+    v.side = Side::Right;  // the left team kicks off the first half
+    v.self.pos = {30.0, -37.0};
+    v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+    const auto a = brain.decide(v);
+    ASSERT_TRUE(is<physics::Move>(a));
+    const auto mv = std::get<physics::Move>(a.body);
+    EXPECT_GE(std::hypot(mv.x, mv.y), 9.15);
+    EXPECT_LT(mv.x, 0.0);
+}
+
+TEST(TeamBrain, OurKickOffIsTakenWithinAFewCycles) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 10, {-0.4, 0.0}, {0.0, 0.0});
+    v.mode = {PlayMode::KickOff, Side::Left};
+    v.teammates.push_back(player(9, {-2.0, -18.0}));
+    v.teammates.push_back(player(7, {-10.0, -12.0}));
+    v.opponents.push_back(player(10, {9.6, 0.0}));
+    int kicked_at = -1;
+    for (int i = 0; i < 10 && kicked_at < 0; ++i) {
+        if (is<physics::Kick>(brain.decide(v))) kicked_at = i;
+        ++v.time;
+    }
+    EXPECT_GE(kicked_at, 0);
+    EXPECT_LE(kicked_at, 3);
+}
+
+TEST(TeamBrain, TheirSetPlayKeepsTheDistance) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // Their free kick at (-34,-28): our left back's slot for that ball is (-41,-26.4), only
+    // 7.2 m away, so it backs off along the same line to offside_kick_margin + 1 m.
+    const Vec2 ball{-34.0, -28.0};
+    const Formation f = Formation::defaultFormation();
+    const Vec2 slot = f.position(2, ball);
+    ASSERT_LT((slot - ball).norm(), 9.15);
+    auto v = playOnView(m, 2, slot, ball);
+    v.mode = {PlayMode::FreeKick, Side::Right};
+    v.self.body_rad = (slot - ball).angleRad();
+    const auto a = brain.decide(v);
+    ASSERT_TRUE(is<physics::Dash>(a)) << a.intent;
+    EXPECT_EQ(a.intent, "setplay_defend");
+    // Standing 10.2 m away on that line it stays put.
+    auto brain2 = makeBrain(m);
+    v.self.pos = ball + (slot - ball) * (10.15 / (slot - ball).norm());
+    EXPECT_FALSE(is<physics::Dash>(brain2.decide(v)));
+}
+
+TEST(TeamBrain, OurRestartIsTakenAndNeverStalls) {
+    const auto m = defaultModel();
+    // Corner kick: the nearest player goes to the ball, waits for the others, then kicks.
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 9, {45.0, -30.0}, {51.5, -33.0});
+    v.mode = {PlayMode::CornerKick, Side::Left};
+    v.teammates.push_back(player(10, {40.0, 0.0}));
+    v.teammates.push_back(player(11, {38.0, 10.0}));
+    v.opponents.push_back(player(1, {51.0, 0.0}, true));
+    v.opponents.push_back(player(2, {45.0, -5.0}));
+    auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "setplay_approach");
+    // At the ball: wait setplay_wait_cycles, then kick.
+    v.self.pos = {51.0, -32.5};
+    int kicked_at = -1;
+    for (int i = 0; i < 40 && kicked_at < 0; ++i) {
+        ++v.time;
+        a = brain.decide(v);
+        if (is<physics::Kick>(a)) kicked_at = i;
+    }
+    EXPECT_GE(kicked_at, 0);
+    EXPECT_LE(kicked_at, TeamOptions{}.setplay_wait_cycles + 1);
+    EXPECT_EQ(a.intent, "setplay_kick");
+    // A teammate further away does not go for the ball.
+    auto other = makeBrain(m);
+    auto w = v;
+    w.self.unum = 10;
+    w.self.pos = {40.0, 0.0};
+    w.teammates = {player(9, {51.0, -32.5}), player(11, {38.0, 10.0})};
+    EXPECT_EQ(other.decide(w).intent.substr(0, 7), "setplay");
+    EXPECT_NE(other.decide(w).intent, "setplay_approach");
+}
+
+TEST(TeamBrain, OffsideWaitingPeriodGoesToTheBallButDoesNotKick) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // offside_r: they were offside; kicks fail for 30 cycles, then free_kick_l.
+    auto v = playOnView(m, 3, {-30.0, 0.0}, {-30.4, 0.0});
+    v.mode = parseGameMode("offside_r");
+    for (int i = 0; i < 30; ++i) {
+        const auto a = brain.decide(v);
+        EXPECT_FALSE(is<physics::Kick>(a)) << i;
+        ++v.time;
+    }
+}
+
+TEST(TeamBrain, TakerDoesNotTouchTheBallTwice) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 3, {-30.0, 0.0}, {-30.4, 0.0});
+    v.mode = {PlayMode::FreeKick, Side::Left};
+    v.teammates.push_back(player(6, {-15.0, 5.0}));
+    for (int i = 0; i < 20; ++i) {
+        ++v.time;
+        if (is<physics::Kick>(brain.decide(v))) break;
+    }
+    // Play on: the ball rolls slowly, nobody else touched it; we are still the closest.
+    v.mode = {PlayMode::PlayOn, std::nullopt};
+    v.ball.pos = {-28.5, 0.0};
+    v.ball.vel = {0.3, 0.0};
+    v.ball.age = 1;
+    ++v.time;
+    const auto a = brain.decide(v);
+    EXPECT_FALSE(is<physics::Kick>(a));
+    EXPECT_NE(a.intent, "chase");
+}
+
+TEST(TeamBrain, GoalieCatchesInsideItsAreaOnly) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 1, {-50.0, 0.0}, {-49.2, 0.3}, {-0.5, 0.0});
+    v.self.body_rad = 0.0;
+    auto a = brain.decide(v);
+    ASSERT_TRUE(is<physics::Catch>(a)) << a.intent;
+    const double expect = geom::radToDeg(std::atan2(0.3, 0.8));
+    EXPECT_NEAR(std::get<physics::Catch>(a.body).dir_deg, expect, 1e-6);
+    // The catch ban: the next attempt only after catch_ban_cycle cycles.
+    ++v.time;
+    EXPECT_FALSE(is<physics::Catch>(brain.decide(v)));
+    // Outside the penalty area: never a catch (catch_fault).
+    auto brain2 = makeBrain(m);
+    auto w = playOnView(m, 1, {-35.0, 0.0}, {-34.2, 0.3});
+    EXPECT_FALSE(is<physics::Catch>(brain2.decide(w)));
+}
+
+TEST(TeamBrain, GoalieDoesNotCatchABackPass) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // Cycle 1: a teammate stands at the ball, which is still.
+    auto v = playOnView(m, 1, {-50.0, 0.0}, {-44.0, 0.0});
+    v.teammates.push_back(player(3, {-43.6, 0.0}));
+    brain.decide(v);
+    // Cycle 2: the ball suddenly rolls towards our goal: the teammate kicked it.
+    ++v.time;
+    v.ball.pos = {-45.0, 0.0};
+    v.ball.vel = {-1.0, 0.0};
+    brain.decide(v);
+    // Cycle 3: the ball is in the goalie's hands' reach, but catching would be a back pass.
+    ++v.time;
+    v.ball.pos = {-49.3, 0.0};
+    v.ball.vel = {-0.94, 0.0};
+    v.teammates[0].pos = {-40.0, 0.0};
+    const auto a = brain.decide(v);
+    EXPECT_FALSE(is<physics::Catch>(a));
+    EXPECT_TRUE(is<physics::Kick>(a)) << a.intent;
+}
+
+TEST(TeamBrain, GoalieHoldsThenKicksAfterACatch) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 1, {-48.0, 0.0}, {-47.6, 0.0});
+    v.mode = {PlayMode::FreeKick, Side::Left};
+    v.teammates.push_back(player(2, {-30.0, -20.0}));
+    int kicked_at = -1;
+    for (int i = 0; i < 40 && kicked_at < 0; ++i) {
+        if (is<physics::Kick>(brain.decide(v))) kicked_at = i;
+        ++v.time;
+    }
+    EXPECT_GE(kicked_at, TeamOptions{}.goalie_hold_cycles);
+    EXPECT_LE(kicked_at, TeamOptions{}.goalie_hold_cycles + 1);
+}
+
+TEST(TeamBrain, RightSideDecisionsMirrorTheLeftSide) {
+    const auto m = defaultModel();
+    auto left = makeBrain(m);
+    auto right = makeBrain(m);
+    auto v = playOnView(m, 8, {10.0, 5.0}, {14.0, 3.0}, {0.2, -0.1});
+    v.self.body_rad = 0.3;
+    v.teammates.push_back(player(7, {0.0, -10.0}));
+    v.opponents.push_back(player(4, {20.0, 0.0}));
+    auto w = v;
+    w.side = Side::Right;
+    auto flip = [](Vec2 p) { return Vec2{-p.x, -p.y}; };
+    w.self.pos = flip(v.self.pos);
+    w.ball.pos = flip(v.ball.pos);
+    w.ball.vel = flip(v.ball.vel);
+    w.self.body_rad = geom::normalizeRad(v.self.body_rad + geom::kPi);
+    for (auto& p : w.teammates) p.pos = flip(p.pos);
+    for (auto& p : w.opponents) p.pos = flip(p.pos);
+    const auto a = left.decide(v);
+    const auto b = right.decide(w);
+    EXPECT_EQ(a.intent, b.intent);
+    ASSERT_EQ(a.body.index(), b.body.index());
+    if (is<physics::Dash>(a)) {
+        EXPECT_NEAR(std::get<physics::Dash>(a.body).power, std::get<physics::Dash>(b.body).power, 1e-9);
+        EXPECT_NEAR(std::get<physics::Dash>(a.body).dir_deg, std::get<physics::Dash>(b.body).dir_deg, 1e-9);
+    } else if (is<physics::Turn>(a)) {
+        EXPECT_NEAR(std::get<physics::Turn>(a.body).moment_deg, std::get<physics::Turn>(b.body).moment_deg, 1e-9);
+    }
+}
+
+TEST(TeamBrain, PenaltyShootOutRoles) {
+    const auto m = defaultModel();
+    // Our penalty at the right goal (world), we are left: the taker goes to the ball,
+    // the others into the centre circle, our goalie aside.
+    auto v = playOnView(m, 9, {5.0, 0.0}, {41.5, 0.0});
+    v.mode = {PlayMode::PenaltySetup, Side::Left};
+    v.penalty_goal_side = Side::Right;
+    v.teammates.push_back(player(10, {0.0, 2.0}));
+    auto taker = makeBrain(m);
+    EXPECT_EQ(taker.decide(v).intent, "penalty_setup_taker");
+    auto w = v;
+    w.self.unum = 10;
+    w.self.pos = {0.0, 2.0};
+    w.teammates = {player(9, {5.0, 0.0})};
+    auto other = makeBrain(m);
+    EXPECT_EQ(other.decide(w).intent, "penalty_circle");
+    // Ready, at the ball: a kick (shot or dribble), never a wait.
+    v.mode = {PlayMode::PenaltyReady, Side::Left};
+    v.self.pos = {41.0, 0.0};
+    v.opponents.push_back(player(1, {52.0, 0.0}, true));
+    auto t2 = makeBrain(m);
+    EXPECT_TRUE(is<physics::Kick>(t2.decide(v)));
+}
+
+TEST(TeamBrain, OffsideLineIsTheSecondLastDefender) {
+    const auto m = defaultModel();
+    auto v = playOnView(m, 9, {0.0, 0.0}, {5.0, 0.0});
+    v.opponents = {player(1, {50.0, 0.0}, true), player(2, {30.0, 0.0}), player(3, {20.0, 0.0})};
+    EXPECT_DOUBLE_EQ(offsideLineX(v), 30.0);
+    v.ball.pos = {35.0, 0.0};
+    EXPECT_DOUBLE_EQ(offsideLineX(v), 35.0);
+    v.opponents = {player(1, {-10.0, 0.0}), player(2, {-20.0, 0.0})};
+    v.ball.pos = {-30.0, 0.0};
+    EXPECT_DOUBLE_EQ(offsideLineX(v), 0.0);
+}
+
+}  // namespace
+}  // namespace rc2d::agent
