@@ -101,7 +101,7 @@ using detail::TextCursor;
 
 bool num(TextCursor& c, double& out, const char* what) {
     c.skipSpace();
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view w = c.word();
     if (!isLexNumber(w)) return c.fail(at, std::string("expected a number (") + what + ")");
     // Values the lexer accepts but that overflow (1e400) are refused here: rc2d never sends
@@ -112,7 +112,7 @@ bool num(TextCursor& c, double& out, const char* what) {
 
 bool lexInt(TextCursor& c, int& out, const char* what) {
     c.skipSpace();
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view w = c.word();
     if (!isLexInt(w) || !detail::parseInt(w, out))
         return c.fail(at, std::string("expected an integer (") + what + ")");
@@ -129,7 +129,7 @@ bool parseDash(TextCursor& c, Command& out) {
         while (c.next('(')) {
             c.expect('(');
             c.skipSpace();
-            const std::size_t at = c.pos();
+            const std::size_t at = c.tokenPos();
             const std::string_view leg = c.word();
             physics::Dash d;
             if (!num(c, d.power, "leg power") || !num(c, d.dir_deg, "leg direction") ||
@@ -190,7 +190,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
     c.skipSpace();
     const std::size_t open = c.pos();
     if (!c.expect('(')) return false;
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
     auto one = [&](auto cmd, double* a, const char* what) {
         if (!num(c, *a, what) || !c.expect(')')) return false;
@@ -209,7 +209,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
             while (c.next('(')) {
                 c.expect('(');
                 c.skipSpace();
-                const std::size_t gat = c.pos();
+                const std::size_t gat = c.tokenPos();
                 const std::string_view g = c.word();
                 if (g == "version") {
                     double v = 0;
@@ -269,7 +269,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
         if (!num(c, m.dir_deg, "tackle direction")) return false;
         if (!c.next(')')) {
             c.skipSpace();
-            const std::size_t bat = c.pos();
+            const std::size_t bat = c.tokenPos();
             const std::string_view w = c.word();
             if (w == "on" || w == "true") m.foul = true;
             else if (w == "off" || w == "false") m.foul = false;
@@ -282,7 +282,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
     if (head == "change_view") {
         ChangeView m;
         c.skipSpace();
-        const std::size_t wat = c.pos();
+        const std::size_t wat = c.tokenPos();
         const std::string_view w = c.word();
         if (w == "narrow") m.width = ViewWidth::Narrow;
         else if (w == "normal") m.width = ViewWidth::Normal;
@@ -290,7 +290,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
         else return c.fail(wat, "expected narrow/normal/wide");
         if (!c.next(')')) {
             c.skipSpace();
-            const std::size_t qat = c.pos();
+            const std::size_t qat = c.tokenPos();
             const std::string_view q = c.word();
             if (q == "high") m.quality = ViewQuality::High;
             else if (q == "low") m.quality = ViewQuality::Low;
@@ -301,7 +301,7 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
     }
     if (head == "attentionto") {
         c.skipSpace();
-        const std::size_t tat = c.pos();
+        const std::size_t tat = c.tokenPos();
         const std::string_view w = c.word();
         if (w == "off") {
             out = AttentionToOff{};
@@ -319,14 +319,14 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
         Ear m;
         if (!c.expect('(')) return false;
         c.skipSpace();
-        const std::size_t oat = c.pos();
+        const std::size_t oat = c.tokenPos();
         const std::string_view w = c.word();
         if (w == "on") m.on = true;
         else if (w == "off") m.on = false;
         else return c.fail(oat, "expected on/off");
         for (int k = 0; k < 2 && !c.next(')'); ++k) {
             c.skipSpace();
-            const std::size_t xat = c.pos();
+            const std::size_t xat = c.tokenPos();
             const std::string_view x = c.word();
             const bool mode = x == "partial" || x == "complete" || x == "p" || x == "c";
             if (mode && m.mode.empty()) {

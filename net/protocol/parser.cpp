@@ -57,7 +57,7 @@ bool parseInit(TextCursor& c, InitReply& m, bool reconnect) {
 }
 
 bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     std::string_view w = c.peekWord();
     if (auto s = sideWord(w)) {  // (change_player_type l|r UNUM goalie)
         c.word();
@@ -80,7 +80,7 @@ bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
 bool parseHear(TextCursor& c, Hear& m) {
     if (!c.integer(m.time, "time")) return false;
     c.skipSpace();
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view w = c.word();
     if (w.empty()) return c.fail(at, "expected the sender");
     auto message = [&](bool allow_clang) -> bool {
@@ -239,7 +239,7 @@ ParseResult<ServerMessage> parseServerMessage(std::string_view text) {
     ServerMessage out;
     if (!c.expect('(')) return *c.error();
     c.skipSpace();
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
     if (head.empty()) {
         c.fail(at, "expected a message head");

@@ -32,7 +32,7 @@ bool isShortToken(std::string_view w) {
 /// Parses the "(f c t)" / "(p "T" 3 goalie)" / "(B)" name group, with the '(' consumed.
 bool parseObjName(TextCursor& c, ObjName& n) {
     c.skipSpace();
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view first = c.word();
     if (first == "f" || first == "flag" || first == "g" || first == "goal") {
         n.kind = ObjKind::Landmark;
@@ -40,7 +40,7 @@ bool parseObjName(TextCursor& c, ObjName& n) {
         n.name.assign(1, first[0]);
         int tokens = 0;
         while (!c.next(')')) {
-            const std::size_t tat = c.pos();
+            const std::size_t tat = c.tokenPos();
             const std::string_view w = c.word();
             if (!isShortToken(w)) return c.fail(tat, "expected a landmark name part");
             n.name += ' ';
@@ -53,7 +53,8 @@ bool parseObjName(TextCursor& c, ObjName& n) {
     }
     if (first == "l" || first == "line") {
         n.kind = ObjKind::Line;
-        const std::size_t tat = c.pos();
+        c.skipSpace();
+        const std::size_t tat = c.tokenPos();
         const std::string_view w = c.word();
         if (w != "l" && w != "r" && w != "t" && w != "b") return c.fail(tat, "expected l/r/t/b");
         n.line = w[0];
@@ -120,7 +121,7 @@ bool parseSeenObject(TextCursor& c, See& out) {
     c.skipSpace();
     const std::size_t values_at = c.pos();
     while (!c.next(')')) {
-        const std::size_t at = c.pos();
+        const std::size_t at = c.tokenPos();
         const std::string_view w = c.word();
         double d = 0.0;
         if (!w.empty() && parseDouble(w, d)) {
@@ -205,7 +206,7 @@ bool intGroup(TextCursor& c, int& v, const char* what) {
 bool parseArm(TextCursor& c, SenseBody::Arm& a) {
     while (!c.next(')')) {
         if (!c.expect('(')) return false;
-        const std::size_t at = c.pos();
+        const std::size_t at = c.tokenPos();
         const std::string_view w = c.word();
         if (w == "movable") {
             if (!intGroup(c, a.movable, "arm movable")) return false;
@@ -225,7 +226,7 @@ bool parseArm(TextCursor& c, SenseBody::Arm& a) {
 }
 
 bool parseViewMode(TextCursor& c, ViewQuality& q, ViewWidth& w) {
-    const std::size_t at = c.pos();
+    const std::size_t at = c.tokenPos();
     const std::string_view qs = c.word();
     if (qs == "high") q = ViewQuality::High;
     else if (qs == "low") q = ViewQuality::Low;
@@ -256,7 +257,7 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
     while (!c.next(')')) {
         if (!c.expect('(')) return false;
         c.skipSpace();
-        const std::size_t at = c.pos();
+        const std::size_t at = c.tokenPos();
         const std::string_view g = c.word();
         bool ok = true;
         if (g == "view_mode") {
@@ -299,12 +300,12 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
         } else if (g == "focus") {
             while (ok && !c.next(')')) {
                 ok = c.expect('(');
-                const std::size_t fat = c.pos();
+                const std::size_t fat = c.tokenPos();
                 const std::string_view f = ok ? c.word() : std::string_view{};
                 if (!ok) break;
                 if (f == "target") {
                     c.skipSpace();
-                    const std::size_t tat = c.pos();
+                    const std::size_t tat = c.tokenPos();
                     const std::string_view t = c.word();
                     if (t == "none") {
                         s.focus.side.reset();
@@ -326,7 +327,7 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
         } else if (g == "tackle") {
             while (ok && !c.next(')')) {
                 ok = c.expect('(');
-                const std::size_t tat = c.pos();
+                const std::size_t tat = c.tokenPos();
                 const std::string_view f = ok ? c.word() : std::string_view{};
                 if (!ok) break;
                 if (f == "expires") ok = intGroup(c, s.tackle.expires, "tackle expires");
@@ -342,7 +343,7 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
                 int n = 0;
                 while (ok && !c.next(')')) {
                     ok = c.expect('(');
-                    const std::size_t cat = c.pos();
+                    const std::size_t cat = c.tokenPos();
                     const std::string_view f = ok ? c.word() : std::string_view{};
                     if (!ok) break;
                     if (f == "ball") col.ball = true;
@@ -359,14 +360,14 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
             auto& foul = s.foul.emplace();
             while (ok && !c.next(')')) {
                 ok = c.expect('(');
-                const std::size_t fat = c.pos();
+                const std::size_t fat = c.tokenPos();
                 const std::string_view f = ok ? c.word() : std::string_view{};
                 if (!ok) break;
                 if (f == "charged") {
                     ok = intGroup(c, foul.charged, "foul charged");
                 } else if (f == "card") {
                     c.skipSpace();
-                    const std::size_t kat = c.pos();
+                    const std::size_t kat = c.tokenPos();
                     const std::string_view k = c.word();
                     if (k == "none") foul.card = Card::None;
                     else if (k == "yellow") foul.card = Card::Yellow;
@@ -399,7 +400,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
         if (c.next('(')) {  // an object: ((b) ...) or ((p s u [g] type) ...)
             c.expect('(');
             c.skipSpace();
-            const std::size_t at = c.pos();
+            const std::size_t at = c.tokenPos();
             const std::string_view k = c.word();
             if (k == "b") {
                 if (!c.expect(')') || !c.number(f.ball_x, "ball x") ||
@@ -425,7 +426,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
             double v[8];
             int n = 0;
             while (!c.next(')') && !c.next('(')) {
-                const std::size_t vat = c.pos();
+                const std::size_t vat = c.tokenPos();
                 const std::string_view w = c.peekWord();
                 double d = 0.0;
                 if (!parseDouble(w, d)) break;  // state flags are handled below
@@ -440,7 +441,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
                 if (c.next('(')) {
                     c.expect('(');
                     c.skipSpace();
-                    const std::size_t gat = c.pos();
+                    const std::size_t gat = c.tokenPos();
                     const std::string_view g = c.word();
                     if (g == "focus_point") {
                         if (!c.number(p.focus_dist, "focus distance") ||
@@ -460,7 +461,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
                         return c.fail(gat, "unknown player group");
                     }
                 } else {
-                    const std::size_t fat = c.pos();
+                    const std::size_t fat = c.tokenPos();
                     const std::string_view w = c.word();
                     if (w == "t") p.tackling = true;
                     else if (w == "k") p.kicking = true;
@@ -474,7 +475,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
             continue;
         }
         c.skipSpace();
-        const std::size_t at = c.pos();
+        const std::size_t at = c.tokenPos();
         const std::string_view g = c.word();
         bool ok = true;
         if (g == "pmode") {

@@ -60,6 +60,11 @@ public:
     explicit TextCursor(std::string_view text) : t_(text) {}
 
     std::size_t pos() const { return i_; }
+    /// Skips spaces and returns the position of the next token (for error messages).
+    std::size_t tokenPos() {
+        skipSpace();
+        return i_;
+    }
     void setPos(std::size_t p) { i_ = p; }
     std::string_view text() const { return t_; }
     bool atEnd() const { return i_ >= t_.size(); }
