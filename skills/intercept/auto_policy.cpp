@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#include "skills/intercept/auto_policy.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "learning/valuefn/intercept_state.h"
+#include "skills/intercept/intercept_factory.h"
+#include "skills/intercept/learnt_policy.h"
+#include "skills/intercept/sim.h"
+
+namespace rc2d::skills {
+
+AutoPolicy::AutoPolicy(std::unique_ptr<InterceptPolicy> base_act,
+                       std::unique_ptr<InterceptPolicy> base_roll,
+                       std::unique_ptr<InterceptPolicy> learnt_act,
+                       std::unique_ptr<InterceptPolicy> learnt_roll, AutoConfig cfg,
+                       std::string learnt_status)
+    : base_act_(std::move(base_act)),
+      base_roll_(std::move(base_roll)),
+      learnt_act_(std::move(learnt_act)),
+      learnt_roll_(std::move(learnt_roll)),
+      cfg_(cfg),
+      learnt_status_(std::move(learnt_status)) {
+    if (!base_act_ || !base_roll_) throw std::invalid_argument("auto: needs a base policy");
+    if (!learnt_act_ || !learnt_roll_) {
+        learnt_act_.reset();
+        learnt_roll_.reset();
+        if (learnt_status_ == "ok") learnt_status_ = "no learnt policy given";
+    }
+}
+
+void AutoPolicy::reset() {
+    base_act_->reset();
+    if (learnt_act_) learnt_act_->reset();
+}
+
+const physics::Model& AutoPolicy::noiseFree(const physics::Model& m) {
+    // Rebuilt only when the caller's model changes (the player gets its types once).
+    if (nf_source_ != &m || nf_.types.size() != m.types.size()) {
+        nf_ = m.noiseFree();
+        nf_source_ = &m;
+    }
+    return nf_;
+}
+
+bool AutoPolicy::inLearntDomain(const InterceptContext& ctx) const {
+    const auto s = valuefn::encodeInterceptState(ctx.ball.pos, ctx.ball.vel, ctx.self.pos,
+                                                 ctx.self.vel, ctx.self.body_rad);
+    return s.dist <= cfg_.max_dist && std::abs(s.player_vx) <= cfg_.max_player_speed &&
+           std::abs(s.player_vy) <= cfg_.max_player_speed &&
+           std::abs(s.ball_vx) <= cfg_.max_ball_speed && std::abs(s.ball_vy) <= cfg_.max_ball_speed;
+}
+
+int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
+    const physics::Model& nf = noiseFree(*ctx.model);
+    p.reset();
+    InterceptContext c = ctx;
+    c.model = &nf;
+    physics::Rng rng(0);  // the noise-free model never draws
+    auto rule = [&](const SimState& s, int) {
+        c.self = s.self;
+        c.ball = s.ball;
+        return p.decide(c).command;
+    };
+    return rollout(nf, simStateOf(ctx), cfg_.horizon, rule, rng);
+}
+
+InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
+    if (!learnt_act_) {
+        ++choices_["fallback_missing"];
+        return base_act_->decide(ctx);
+    }
+    if (!inLearntDomain(ctx)) {
+        ++choices_["fallback_domain"];
+        return base_act_->decide(ctx);
+    }
+    const int base = rolloutCycles(*base_roll_, ctx);
+    const int learnt = rolloutCycles(*learnt_roll_, ctx);
+    // -1 = not within the horizon. Ties go to the model-based policy (known behaviour).
+    const bool take_learnt = learnt >= 0 && (base < 0 || learnt < base);
+    InterceptDecision d = take_learnt ? learnt_act_->decide(ctx) : base_act_->decide(ctx);
+    ++choices_[take_learnt ? "learnt" : "mb"];
+    const int cycles = take_learnt ? learnt : base;
+    if (cycles >= 0) d.predicted_cycles = cycles;
+    return d;
+}
+
+std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std::string>& options) {
+    std::string base = "mb";
+    std::string model = defaultLearntModelPath();
+    AutoConfig cfg;
+    for (const auto& [k, v] : options) {
+        if (k == "base") base = v;
+        else if (k == "model") model = v;
+        else if (k == "horizon") cfg.horizon = std::stoi(v);
+        else throw std::invalid_argument("auto: unknown option '" + k + "'");
+    }
+    if (base != "mb" && base != "omni") throw std::invalid_argument("auto: base must be mb or omni");
+    std::unique_ptr<InterceptPolicy> la, lr;
+    std::string status = "ok";
+    auto a = LearntPolicy::fromFile(model);
+    auto b = LearntPolicy::fromFile(model);
+    if (a && b) {
+        la = std::move(a.value());
+        lr = std::move(b.value());
+    } else {
+        status = a ? b.message() : a.message();
+    }
+    return std::make_unique<AutoPolicy>(makeInterceptPolicy(base), makeInterceptPolicy(base),
+                                        std::move(la), std::move(lr), cfg, status);
+}
+
+}  // namespace rc2d::skills
