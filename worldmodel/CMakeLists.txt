@@ -7,5 +7,5 @@ add_subdirectory(trace)
 file(GLOB RC2D_WORLDMODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(RC2D_WORLDMODEL_SOURCES)
   rc2d_library(worldmodel SOURCES ${RC2D_WORLDMODEL_SOURCES}
-               PUBLIC_LINK rc2d::physics rc2d::protocol)
+               PUBLIC_LINK rc2d::physics rc2d::protocol PRIVATE_LINK Eigen3::Eigen)
 endif()

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// `rc2d play`: one player process against an rcssserver 19 (helios-style flags -h -p -t -g).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "agent/player.h"
+#include "agent/subcommand.h"
+
+namespace {
+
+struct PlayArgs {
+    rc2d::agent::PlayerOptions opt;
+    int port = 6000;
+    std::string log_level = "info";
+    std::string log_file;
+    std::string view = "auto";
+};
+
+std::shared_ptr<spdlog::logger> playerLogger(const PlayArgs& a) {
+    std::vector<spdlog::sink_ptr> sinks;
+    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    sinks.push_back(err);
+    if (!a.log_file.empty()) {
+        // The file gets everything at the chosen level; the terminal only warnings and worse.
+        err->set_level(spdlog::level::warn);
+        sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(a.log_file, true));
+    }
+    auto log = std::make_shared<spdlog::logger>(a.opt.team + (a.opt.goalie ? "-g" : ""),
+                                                sinks.begin(), sinks.end());
+    log->set_level(spdlog::level::from_str(a.log_level));
+    log->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+    log->flush_on(spdlog::level::info);
+    return log;
+}
+
+std::function<int()> setupPlay(CLI::App& app) {
+    auto args = std::make_shared<PlayArgs>();
+    app.set_help_flag("--help", "Print this help and exit");
+    app.add_option("-h,--host", args->opt.host, "rcssserver host")->capture_default_str();
+    app.add_option("-p,--port", args->port, "rcssserver player port")
+        ->check(CLI::Range(1, 65535))
+        ->capture_default_str();
+    app.add_option("-t,--team", args->opt.team, "team name ([-_a-zA-Z0-9]{1,15})")
+        ->check([](const std::string& s) {
+            if (s.empty() || s.size() > 15) return std::string("team name must be 1-15 characters");
+            for (char c : s)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+                    return std::string("team name may only hold letters, digits, - and _");
+            return std::string();
+        })
+        ->capture_default_str();
+    app.add_flag("-g,--goalie", args->opt.goalie, "connect as the goalie");
+    app.add_option("-n,--unum", args->opt.slot,
+                   "formation number to play (default: the uniform number the server gives)")
+        ->check(CLI::Range(1, 11));
+    app.add_flag("--synch", args->opt.synch,
+                 "act on (think) only (switched on anyway when the server says synch_mode 1)");
+    app.add_option("--timeout-s", args->opt.timeout_s,
+                   "end the player when the server is silent this long (s)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--view", args->view, "view width policy")
+        ->check(CLI::IsMember({"auto", "narrow", "normal", "wide"}))
+        ->capture_default_str();
+    app.add_option("--log-level", args->log_level, "trace, debug, info, warn, error, off")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+        ->capture_default_str();
+    app.add_option("--log-file", args->log_file, "write the log to this file (stderr: warnings only)");
+    app.add_option("--record", args->opt.record_path,
+                   "write every datagram received (R) and sent (S) to this file");
+    return [args] {
+        using rc2d::agent::ViewPolicy;
+        static const std::map<std::string, ViewPolicy> kViews{{"auto", ViewPolicy::Auto},
+                                                               {"narrow", ViewPolicy::Narrow},
+                                                               {"normal", ViewPolicy::Normal},
+                                                               {"wide", ViewPolicy::Wide}};
+        args->opt.port = static_cast<std::uint16_t>(args->port);
+        args->opt.view = kViews.at(args->view);
+        try {
+            auto log = playerLogger(*args);
+            rc2d::agent::Player player(args->opt, log);
+            return player.run();
+        } catch (const std::exception& e) {
+            std::cerr << "rc2d play: " << e.what() << "\n";
+            return 1;
+        }
+    };
+}
+
+const bool kRegistered = rc2d::agent::registerSubcommand(
+    {"play", "Play one player (or the goalie) against an rcssserver 19", setupPlay});
+
+}  // namespace

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Starts a team of 11 rc2d players against a running rcssserver: number 1 connects as the
+# goalie, then 2..11 in order (the server gives uniform numbers in connection order).
+# Usage: scripts/start_team.sh [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-- extra rc2d play flags]
+# Runs build/bin/rc2d or $RC2D_BIN. Waits for all players; Ctrl-C stops them (each sends bye).
+set -euo pipefail
+HOST=127.0.0.1
+PORT=6000
+TEAM=rc2d
+LOGDIR=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h) HOST=$2; shift 2 ;;
+    -p) PORT=$2; shift 2 ;;
+    -t) TEAM=$2; shift 2 ;;
+    -l) LOGDIR=$2; shift 2 ;;
+    --) shift; break ;;
+    *) echo "usage: $0 [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-- rc2d play flags]" >&2; exit 2 ;;
+  esac
+done
+HERE=$(cd "$(dirname "$0")/.." && pwd)
+BIN=${RC2D_BIN:-$HERE/build/bin/rc2d}
+if [ ! -x "$BIN" ]; then echo "no rc2d binary at $BIN (build first or set RC2D_BIN)" >&2; exit 2; fi
+[ -n "$LOGDIR" ] && mkdir -p "$LOGDIR"
+
+PIDS=()
+stop() { for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; }
+trap stop INT TERM
+
+for n in $(seq 1 11); do
+  FLAGS=(-h "$HOST" -p "$PORT" -t "$TEAM" -n "$n")
+  [ "$n" -eq 1 ] && FLAGS+=(-g)
+  [ -n "$LOGDIR" ] && FLAGS+=(--log-file "$LOGDIR/$TEAM-$n.log")
+  "$BIN" play "${FLAGS[@]}" "$@" &
+  PIDS+=($!)
+  sleep 0.1  # keep the connection order, so uniform number = formation number
+done
+STATUS=0
+for p in "${PIDS[@]}"; do wait "$p" || STATUS=$?; done
+exit $STATUS

@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: MIT
+#include "worldmodel/world_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "worldmodel/physics/step.h"
+
+namespace rc2d::wm {
+
+namespace {
+
+using geom::degToRad;
+using geom::kPi;
+using geom::normalizeRad;
+
+constexpr double kDeg = kPi / 180.0;
+constexpr double kDirVar = kDeg * kDeg / 12.0;  // a direction rounded to whole degrees
+constexpr int kPlayerMemoryCycles = 30;        // forget players not seen for this long
+constexpr int kAnonymousMemoryCycles = 3;      // players seen without a number fade faster
+
+/// sense_body truncates directions toward zero (bodysender.cpp): the true value lies in
+/// [v, v+1) for v > 0, (v-1, v] for v < 0 and (-1, 1) for 0; take the middle.
+double untruncate(double v) { return v > 0.0 ? v + 0.5 : (v < 0.0 ? v - 0.5 : 0.0); }
+
+bool movingMode(net::PlayMode m) { return m != net::PlayMode::BeforeKickOff && m != net::PlayMode::TimeOver; }
+
+}  // namespace
+
+WorldModel::WorldModel() {
+    types_.push_back(params::PlayerType::defaultType(model_.server));
+    rebuildModel();
+}
+
+void WorldModel::rebuildModel() {
+    model_ = physics::Model::withTypes(model_.server, types_);
+    mean_model_ = model_.noiseFree();
+}
+
+void WorldModel::onInit(const net::InitReply& init, const std::string& team, bool goalie) {
+    team_ = team;
+    if (init.side) side_ = *init.side;
+    if (init.unum > 0) unum_ = init.unum;
+    goalie_ = goalie;
+    if (init.play_mode != net::PlayMode::Unknown) play_mode_ = init.play_mode;
+    landmarks_ = Landmarks(side_ == net::Side::Right);
+}
+
+void WorldModel::onServerParam(const params::ServerParams& sp) {
+    model_.server = sp;
+    types_.assign(1, params::PlayerType::defaultType(sp));
+    rebuildModel();
+}
+
+void WorldModel::onPlayerType(const params::PlayerType& type) {
+    if (type.id < 0 || type.id > 63) return;
+    if (static_cast<int>(types_.size()) <= type.id) types_.resize(type.id + 1, types_.front());
+    types_[type.id] = type;
+    rebuildModel();
+}
+
+void WorldModel::onChangePlayerType(const net::ChangePlayerType& msg) {
+    if (msg.unum == unum_ && msg.type && *msg.type >= 0 &&
+        *msg.type < static_cast<int>(types_.size()) && !msg.side) {
+        self_.type = *msg.type;
+    }
+}
+
+double WorldModel::kickableArea() const {
+    const auto t = static_cast<std::size_t>(self_.type);
+    return t < model_.derived.size() ? model_.derived[t].kickable_area : 1.085;
+}
+
+double WorldModel::playerDecay() const {
+    const auto t = static_cast<std::size_t>(self_.type);
+    return t < model_.types.size() ? model_.types[t].player_decay : 0.4;
+}
+
+physics::StepMode WorldModel::stepMode() const {
+    if (play_mode_ == net::PlayMode::BeforeKickOff) return physics::StepMode::BeforeKickOff;
+    if (play_mode_ == net::PlayMode::PlayOn) return physics::StepMode::PlayOn;
+    return physics::StepMode::SetPlay;
+}
+
+void WorldModel::onCommandsSent(const physics::PlayerCommands& commands) {
+    sent_ = commands;
+    if (const auto* mv = std::get_if<physics::Move>(&sent_.body)) {
+        // Player::move acts on receipt (only in the modes that allow it; the caller checks).
+        self_.pos = {mv->x, mv->y};
+        self_.vel = {};
+        sent_.body = physics::NoCommand{};
+    }
+    kicked_ = std::holds_alternative<physics::Kick>(sent_.body);
+}
+
+void WorldModel::predictOneStep(bool with_commands, physics::StepMode mode) {
+    physics::BallState ball;
+    ball.pos = ball_filter_.known() ? ball_filter_.pos() : Vec2{0.0, 0.0};
+    ball.vel = ball_filter_.known() ? ball_filter_.vel() : Vec2{};
+    physics::PlayerState me;
+    me.pos = self_.pos;
+    me.vel = self_.vel;
+    me.body_rad = me.pending_body_rad = self_.body_rad;
+    me.neck_rad = me.pending_neck_rad = self_.neck_rad;
+    me.stamina = self_.stamina;
+    me.effort = self_.effort;
+    me.type_index = std::clamp(self_.type, 0, static_cast<int>(mean_model_.types.size()) - 1);
+    me.goalie = goalie_;
+    physics::PlayerCommands cmd;
+    if (with_commands) cmd = sent_;
+    // Without a ball belief the ball must not collide with us or be kicked in the model.
+    if (!ball_filter_.known()) {
+        ball.pos = self_.pos + Vec2{1000.0, 0.0};
+        if (std::holds_alternative<physics::Kick>(cmd.body)) cmd.body = physics::NoCommand{};
+    }
+    const double body_before = self_.body_rad;
+    physics::step(mean_model_, ball, std::span<physics::PlayerState>(&me, 1),
+                  std::span<const physics::PlayerCommands>(&cmd, 1), rng_, {mode});
+
+    // Self: the angles the step committed; position and velocity are refined by sense_body.
+    const double dturn = normalizeRad(me.body_rad - body_before);
+    self_.body_rad = me.body_rad;
+    self_.neck_rad = me.neck_rad;
+    const Vec2 disp = me.pos - self_.pos;
+    self_.pos = me.pos;
+    self_.vel = me.vel;
+    // Turn noise: (1 + U(-r, r)) * moment (Player::turn), movement noise U(0, r|v|) (_inc).
+    const double prand = model_.server.player_rand;
+    self_.cov[8] += std::pow(dturn * prand, 2) / 3.0 + 1e-8;
+    const double qpos = std::pow(prand * disp.norm(), 2) / 6.0 + 1e-6;
+    self_.cov[0] += qpos;
+    self_.cov[4] += qpos;
+
+    if (ball_filter_.known()) {
+        const double extra = kicked_ && with_commands ? 0.004 : 0.0;
+        ball_filter_.predict(ball.pos, ball.vel, model_.server.ball_decay, model_.server.ball_rand,
+                             extra);
+    }
+}
+
+void WorldModel::recomputeSelfVelocity() {
+    const double dir = self_.headRad() + degToRad(untruncate(sb_speed_dir_deg_));
+    self_.vel = Vec2::polar(sb_speed_, dir);
+}
+
+void WorldModel::onSenseBody(const net::SenseBody& sb) {
+    const int steps = have_time_ ? std::max(1, sb.time - time_) : 0;
+    const Vec2 pos_before = self_.pos;
+    const auto mode = stepMode();
+    for (int i = 0; i < std::min(steps, 50); ++i) predictOneStep(i == 0, mode);
+    sent_ = {};
+    kicked_ = false;
+    time_ = sb.time;
+    have_time_ = true;
+
+    // Neck: our own turn_necks are exact (Player::turn_neck has no noise); the sensor's
+    // truncated value only corrects a belief that disagrees with it.
+    const double h = sb.head_angle_deg;
+    const double neck_deg = geom::radToDeg(self_.neck_rad);
+    if (std::trunc(neck_deg + (neck_deg >= 0 ? 1e-9 : -1e-9)) != h) self_.neck_rad = degToRad(untruncate(h));
+    self_.stamina = sb.stamina;
+    self_.effort = sb.effort;
+    self_.view_width = sb.view_width;
+    self_.collided = sb.collision && (sb.collision->ball || sb.collision->player || sb.collision->post);
+    sb_speed_ = sb.speed;
+    sb_speed_dir_deg_ = sb.speed_dir_deg;
+    recomputeSelfVelocity();
+    // The displacement of the last step is the reported (post-decay) velocity / decay, noise
+    // included; better than the noise-free prediction unless a collision or clamp intervened.
+    const double decay = playerDecay();
+    if (steps == 1 && !self_.collided && movingMode(play_mode_) && decay > 0.0) {
+        self_.pos = pos_before + self_.vel / decay;
+    }
+    ++self_.cycles_since_seen;
+    ++ball_.cycles_since_seen;
+    ball_.known = ball_filter_.known();
+    ball_.pos = ball_filter_.pos();
+    ball_.vel = ball_filter_.vel();
+    ball_.pos_cov = ball_filter_.posCov();
+}
+
+void WorldModel::applyBallObservation(const net::SeenBall& b) {
+    if (!b.obs.dist) return;
+    const double d = *b.obs.dist;
+    const double dir = self_.headRad() + degToRad(b.obs.dir_deg);
+    const double qs = model_.server.quantize_step;
+    // Ball distance: exp(Q(ln d, quantize_step)) then 0.1 rounding (§9.3).
+    const double var_r = d * d * qs * qs / 12.0 + 0.01 / 12.0;
+    const double var_t = d * d * (kDirVar + self_.cov[8]);
+    const Cov2 self_cov{self_.cov[0], self_.cov[1], self_.cov[4]};
+    const Cov2 r = Cov2::fromRadial(dir, var_r, var_t) + self_cov;
+    const Vec2 z = self_.pos + Vec2::polar(d, dir);
+    ball_filter_.updatePosition(z, r);
+    if (b.obs.dist_change && b.obs.dir_change && d > 0.0) {
+        // DCHG = D·Q(vr/d, 0.02) and DIRCHG = Q(deg(vt/d), 0.1) with v_rel = v_ball - v_self.
+        const Vec2 e = Vec2::polar(1.0, dir);
+        const Vec2 et{-e.y, e.x};
+        const double vr = *b.obs.dist_change;
+        const double vt = degToRad(*b.obs.dir_change) * d;
+        const Vec2 v = e * vr + et * vt + self_.vel;
+        const double vr_var = std::pow(0.02 * d, 2) / 12.0 + vr * vr * qs * qs / 12.0;
+        const double vt_var = std::pow(degToRad(0.1) * d, 2) / 12.0 + vt * vt * qs * qs / 12.0;
+        const Cov2 rv = Cov2::fromRadial(dir, vr_var, vt_var) + Cov2{2e-5, 0.0, 2e-5};
+        ball_filter_.updateVelocity(v, rv);
+    }
+    ball_.cycles_since_seen = 0;
+}
+
+void WorldModel::onSee(const net::See& see) {
+    see_time_ = see.time;
+    const SelfLocalizer loc(landmarks_, model_.server.quantize_step_l);
+    std::optional<PoseEstimate> prior;
+    if (self_.localized) {
+        PoseEstimate p;
+        p.pos = self_.pos;
+        p.head_rad = self_.headRad();
+        p.cov = self_.cov;
+        prior = p;
+    }
+    if (const auto est = loc.localize(see, prior)) {
+        self_.pos = est->pos;
+        self_.body_rad = normalizeRad(est->head_rad - self_.neck_rad);
+        self_.cov = est->cov;
+        self_.localized = true;
+        self_.cycles_since_seen = 0;
+        recomputeSelfVelocity();
+    }
+    if (!self_.localized) return;
+
+    if (see.ball) {
+        applyBallObservation(*see.ball);
+    } else if (ball_filter_.known()) {
+        // Not seen although it should have been: the belief is wrong somewhere.
+        const Vec2 rel = ball_filter_.pos() - self_.pos;
+        const double view_half = self_.view_width == net::ViewWidth::Narrow ? 30.0
+                                 : self_.view_width == net::ViewWidth::Wide ? 90.0 : 60.0;
+        const double ang = std::abs(geom::radToDeg(normalizeRad(rel.angleRad() - self_.headRad())));
+        if (rel.norm() < 3.0 || (ang < view_half - 5.0 && rel.norm() < 40.0)) {
+            const Cov2 c = ball_filter_.posCov();
+            ball_filter_.reset(ball_filter_.pos(), c + Cov2{25.0, 0.0, 25.0}, ball_filter_.vel(),
+                               Cov2{1.0, 0.0, 1.0});
+            ball_.cycles_since_seen = std::max(ball_.cycles_since_seen, 10);
+        }
+    }
+    ball_.known = ball_filter_.known();
+    ball_.pos = ball_filter_.pos();
+    ball_.vel = ball_filter_.vel();
+    ball_.pos_cov = ball_filter_.posCov();
+
+    // Players: replace what this see shows, keep the rest for a while.
+    std::vector<PlayerBelief> next;
+    for (const auto& p : see.players) {
+        if (!p.obs.dist) continue;
+        PlayerBelief b;
+        b.teammate = p.team && *p.team == team_;
+        b.unum = p.unum.value_or(0);
+        b.goalie = p.goalie;
+        b.pos = self_.pos + Vec2::polar(*p.obs.dist, self_.headRad() + degToRad(p.obs.dir_deg));
+        b.time_seen = time_;
+        if (!p.team) continue;  // side unknown: no use for team play
+        next.push_back(b);
+    }
+    for (const auto& old : players_) {
+        const int age = time_ - old.time_seen;
+        if (age > (old.unum > 0 ? kPlayerMemoryCycles : kAnonymousMemoryCycles)) continue;
+        const bool replaced =
+            old.unum > 0 && std::any_of(next.begin(), next.end(), [&](const PlayerBelief& n) {
+                return n.unum == old.unum && n.teammate == old.teammate;
+            });
+        if (!replaced && age > 0) next.push_back(old);
+    }
+    players_ = std::move(next);
+}
+
+void WorldModel::onHear(const net::Hear& hear) {
+    if (hear.sender != net::HearSender::Referee || !hear.referee) return;
+    const auto& r = *hear.referee;
+    using K = net::RefereeMessage::Kind;
+    if (r.kind == K::PlayMode && r.play_mode != net::PlayMode::Unknown) {
+        play_mode_ = r.play_mode;
+    } else if (r.kind == K::Goal && r.side) {
+        play_mode_ = *r.side == net::Side::Left ? net::PlayMode::AfterGoalL : net::PlayMode::AfterGoalR;
+        if (*r.side == side_) our_score_ = r.score; else their_score_ = r.score;
+    } else if (r.kind == K::HalfTime || r.kind == K::TimeUp || r.kind == K::TimeUpWithoutATeam) {
+        play_mode_ = r.kind == K::HalfTime ? net::PlayMode::BeforeKickOff : net::PlayMode::TimeOver;
+    } else if (r.kind == K::GoalieCatch && r.side) {
+        play_mode_ = *r.side == net::Side::Left ? net::PlayMode::FreeKickL : net::PlayMode::FreeKickR;
+    }
+}
+
+}  // namespace rc2d::wm
