@@ -213,7 +213,10 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
                 const std::string_view g = c.word();
                 if (g == "version") {
                     double v = 0;
-                    if (!num(c, v, "version") || !c.expect(')')) return false;
+                    const std::size_t vat = c.tokenPos();
+                    if (!num(c, v, "version")) return false;
+                    if (v < 1.0 || v > 1000.0) return c.fail(vat, "version out of range");
+                    if (!c.expect(')')) return false;
                     m.version = static_cast<int>(v);
                 } else if (g == "goalie") {
                     m.goalie = true;

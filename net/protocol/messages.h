@@ -115,7 +115,46 @@ struct PlayerTypeMsg {
 // ---------------------------------------------------------------------------------------------
 // sense_body (bodysender.cpp; every field of v19, older versions leave later groups absent)
 
+/// sense_body (arm ...): the pointing arm.
+struct SenseArm {
+    int movable = 0;  ///< cycles until pointto is accepted again
+    int expires = 0;  ///< cycles of pointing left
+    double target_dist = 0.0;
+    double target_dir_deg = 0.0;
+    int count = 0;
+};
+/// sense_body (focus ...): the attentionto target.
+struct SenseFocus {
+    std::optional<Side> side;  ///< absent = (target none)
+    int unum = 0;
+    int count = 0;
+};
+struct SenseTackle {
+    int expires = 0;
+    int count = 0;
+};
+struct SenseCollision {
+    bool ball = false, player = false, post = false;
+};
+struct SenseFoul {
+    int charged = 0;
+    Card card = Card::None;
+};
+struct SenseFocusPoint {
+    double dist = 0.0;
+    double dir_deg = 0.0;
+};
+
 struct SenseBody {
+    // Nested names kept for readability (SenseBody::Arm); the types live at namespace scope
+    // because clang cannot default-construct nested structs of an incomplete class.
+    using Arm = SenseArm;
+    using Focus = SenseFocus;
+    using Tackle = SenseTackle;
+    using Collision = SenseCollision;
+    using Foul = SenseFoul;
+    using FocusPoint = SenseFocusPoint;
+
     int time = 0;
     ViewQuality view_quality = ViewQuality::High;
     ViewWidth view_width = ViewWidth::Normal;
@@ -128,35 +167,11 @@ struct SenseBody {
     int kick_count = 0, dash_count = 0, turn_count = 0, say_count = 0, turn_neck_count = 0;
     int catch_count = 0, move_count = 0, change_view_count = 0;
     std::optional<int> change_focus_count;  ///< v18+
-    struct Arm {
-        int movable = 0;   ///< cycles until pointto is accepted again
-        int expires = 0;   ///< cycles of pointing left
-        double target_dist = 0.0;
-        double target_dir_deg = 0.0;
-        int count = 0;
-    } arm;
-    struct Focus {
-        std::optional<Side> side;  ///< absent = (target none)
-        int unum = 0;
-        int count = 0;
-    } focus;
-    struct Tackle {
-        int expires = 0;
-        int count = 0;
-    } tackle;
-    struct Collision {
-        bool ball = false, player = false, post = false;
-    };
+    Arm arm;
+    Focus focus;
+    Tackle tackle;
     std::optional<Collision> collision;  ///< v15+ (present with all false for "none")
-    struct Foul {
-        int charged = 0;
-        Card card = Card::None;
-    };
-    std::optional<Foul> foul;  ///< v16+
-    struct FocusPoint {
-        double dist = 0.0;
-        double dir_deg = 0.0;
-    };
+    std::optional<Foul> foul;            ///< v16+
     std::optional<FocusPoint> focus_point;  ///< v18+
 };
 
