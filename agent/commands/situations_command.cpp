@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// `rc2d situations --count N --seed S --out FILE`: draws a set of intercept start situations
+// from the canonical distribution (docs/intercept-benchmark.md) and writes it as JSON Lines.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "agent/subcommand.h"
+#include "learning/situations.h"
+
+namespace {
+
+struct SituationsArgs {
+    int count = 1000;
+    std::uint64_t seed = 1;
+    std::string out;
+};
+
+std::function<int()> setupSituations(CLI::App& app) {
+    auto args = std::make_shared<SituationsArgs>();
+    app.add_option("--count", args->count, "number of situations")->check(CLI::PositiveNumber);
+    app.add_option("--seed", args->seed, "generator seed");
+    app.add_option("--out", args->out, "output JSON Lines file")->required();
+    return [args] {
+        const auto sp = rc2d::params::ServerParams::v19Defaults();
+        const auto set = rc2d::learn::generateSituations(args->count, args->seed, sp);
+        const std::string err = rc2d::learn::writeSituations(args->out, set);
+        if (!err.empty()) {
+            std::cerr << "rc2d situations: " << err << '\n';
+            return 1;
+        }
+        std::cout << "wrote " << set.size() << " situations (seed " << args->seed << ") to "
+                  << args->out << '\n';
+        return 0;
+    };
+}
+
+const bool kRegistered = rc2d::agent::registerSubcommand(
+    {"situations", "Draw intercept start situations from the canonical distribution (JSONL)",
+     setupSituations});
+
+}  // namespace

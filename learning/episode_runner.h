@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "learning/episode.h"
+#include "skills/intercept/intercept_policy.h"
+#include "worldmodel/physics/model.h"
+#include "worldmodel/physics/rng.h"
+
+namespace rc2d::learn {
+
+/// How one intercept episode is run (docs/intercept-benchmark.md "An episode").
+struct EpisodeOptions {
+    skills::ActionSet action_set = skills::ActionSet::Classic;
+    int max_cycles = kMaxEpisodeCycles;
+    bool time_decisions = false;  ///< measure each decide() call (steady_clock, microseconds)
+};
+
+/// One episode with what the evaluation wants beyond the result.
+struct EpisodeTrace {
+    EpisodeResult result;
+    std::vector<double> decision_us;  ///< per decide() call, when timed
+    int action_violations = 0;  ///< commands outside the action set (replaced by no command)
+    int first_prediction = -1;  ///< the policy's predicted cycles at cycle 0, -1 if none
+};
+
+/// Runs one episode: at each cycle k the policy sees the state (with `plan_model`, the model it
+/// may plan with, normally env_model.noiseFree()) and returns a body command; the simulator
+/// advances one physics::step of `env_model` with `rng`. Ends at the first k at whose start the
+/// ball is kickable (cycles = k) or fails after max_cycles (cycles = max_cycles). Calls
+/// policy.reset() first. A command outside the action set (a dash with a direction or a bipedal
+/// dash under Classic; kicks, tackles, catches, moves always) is replaced by no command.
+EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situation,
+                        const physics::Model& env_model, const physics::Model& plan_model,
+                        physics::Rng& rng, const EpisodeOptions& options = {});
+
+/// Whether `cmd` is a legal intercept command under the action set.
+bool allowedInActionSet(const physics::BodyCommand& cmd, skills::ActionSet set);
+
+}  // namespace rc2d::learn

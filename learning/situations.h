@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "learning/episode.h"
+#include "worldmodel/params/server_params.h"
+#include "worldmodel/physics/model.h"
+#include "worldmodel/physics/state.h"
+
+namespace rc2d::learn {
+
+/// Draws `count` situations from the canonical distribution of docs/intercept-benchmark.md
+/// (player at the origin, ball 3-20 m away, speeds up to 0.6 / 3.0 m/cycle, rejected when the
+/// noise-free ball leaves the pitch within 60 cycles), ids 0..count-1. Values are rounded to
+/// 6 decimals so a set written to JSON Lines and read back is identical. Deterministic in seed.
+std::vector<Situation> generateSituations(int count, std::uint64_t seed,
+                                          const params::ServerParams& sp);
+
+/// One JSON object on one line, the benchmark's keys (player_type etc. only when not default).
+std::string situationToJson(const Situation& s);
+
+/// A situation, or an error message naming the problem.
+struct SituationParse {
+    Situation situation;
+    std::string error;  ///< empty on success
+    bool ok() const { return error.empty(); }
+};
+/// Parses one JSON Lines record; the required keys must be numbers.
+SituationParse situationFromJson(std::string_view line);
+
+/// A set read from a file, or an error naming the file and line.
+struct SituationSet {
+    std::vector<Situation> situations;
+    std::string error;  ///< empty on success
+    bool ok() const { return error.empty(); }
+};
+/// Reads a JSON Lines situation file (blank lines skipped).
+SituationSet readSituations(const std::string& path);
+/// Writes a JSON Lines situation file; returns an error message, empty on success.
+std::string writeSituations(const std::string& path, const std::vector<Situation>& situations);
+
+/// The physical start state of a situation (pending body = body, velocities post-decay).
+physics::PlayerState playerStateOf(const Situation& s, const physics::Model& model);
+/// The ball's start state of a situation.
+physics::BallState ballStateOf(const Situation& s);
+
+}  // namespace rc2d::learn

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "skills/intercept/intercept_policy.h"
+#include "skills/intercept/sim.h"
+
+namespace rc2d::skills {
+
+/// `cmu`: CMUnited-style interception. Steps the ball forward cycle by cycle and goes for the
+/// first predicted position the player can reach in time, where "can reach" is a quick
+/// estimate: the turns needed to face the point plus the dashes a player starting from rest
+/// needs to cover the distance (a table made once with physics::step). Classic actions only.
+class CmuPolicy final : public InterceptPolicy {
+public:
+    explicit CmuPolicy(TurnTolerance tol) : tol_(tol) {}
+    std::string name() const override { return "cmu"; }
+    InterceptDecision decide(const InterceptContext& ctx) override;
+
+private:
+    void ensureRunTable(const physics::Model& model, int type_index);
+
+    TurnTolerance tol_;
+    std::vector<geom::Vec2> traj_;
+    std::vector<double> run_;  // run_[n]: distance covered by n full dashes from rest, m
+    const physics::Model* run_model_ = nullptr;
+    int run_type_ = -1;
+};
+
+}  // namespace rc2d::skills

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "skills/intercept/intercept_factory.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "skills/intercept/cmu_policy.h"
+#include "skills/intercept/mb_policy.h"
+#include "skills/intercept/newton_policy.h"
+#include "skills/intercept/omni_policy.h"
+#include "skills/intercept/oracle_policy.h"
+
+namespace rc2d::skills {
+
+namespace {
+
+std::map<std::string, PolicyMaker>& extraMakers() {
+    // Owned by the factory's users via registerInterceptPolicy; function-local, not a global
+    // object with an unknown initialisation order.
+    static std::map<std::string, PolicyMaker> makers;
+    return makers;
+}
+
+void rejectUnknown(const std::string& name, const PolicyOptions& options,
+                   std::initializer_list<const char*> known) {
+    for (const auto& [k, v] : options) {
+        bool ok = false;
+        for (const char* n : known) ok = ok || k == n;
+        if (!ok) throw std::invalid_argument("policy " + name + ": unknown option '" + k + "'");
+    }
+}
+
+double number(const std::string& name, const std::string& key, const std::string& v) {
+    try {
+        std::size_t used = 0;
+        const double x = std::stod(v, &used);
+        if (used != v.size()) throw std::invalid_argument(v);
+        return x;
+    } catch (const std::exception&) {
+        throw std::invalid_argument("policy " + name + ": option " + key + " needs a number, got '" +
+                                    v + "'");
+    }
+}
+
+TurnTolerance toleranceFrom(const std::string& name, const PolicyOptions& options) {
+    TurnTolerance tol;  // Brainstormers variant
+    if (auto it = options.find("eps_deg"); it != options.end()) {
+        tol.brainstormers = false;
+        tol.fixed_rad = geom::degToRad(number(name, "eps_deg", it->second));
+    }
+    return tol;
+}
+
+}  // namespace
+
+std::string PolicySpec::str() const {
+    std::string s = name;
+    char sep = ':';
+    for (const auto& [k, v] : options) {
+        s += sep + k + "=" + v;
+        sep = ',';
+    }
+    return s;
+}
+
+PolicySpec parsePolicySpec(const std::string& text) {
+    PolicySpec spec;
+    const auto colon = text.find(':');
+    spec.name = text.substr(0, colon);
+    if (spec.name.empty()) throw std::invalid_argument("empty policy name in '" + text + "'");
+    if (colon == std::string::npos) return spec;
+    std::stringstream rest(text.substr(colon + 1));
+    std::string item;
+    while (std::getline(rest, item, ',')) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw std::invalid_argument("policy option '" + item + "' is not key=value");
+        spec.options[item.substr(0, eq)] = item.substr(eq + 1);
+    }
+    return spec;
+}
+
+std::vector<PolicySpec> defaultComparisonSpecs() {
+    return {{"mb", {}}, {"mb", {{"eps_deg", "5"}}}, {"cmu", {}}, {"newton", {}}, {"omni", {}}};
+}
+
+std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const std::string& name,
+                                                     const PolicyOptions& options) {
+    if (name == "mb") {
+        rejectUnknown(name, options, {"eps_deg"});
+        const std::string label = options.count("eps_deg") ? "mb:eps_deg=" + options.at("eps_deg")
+                                                           : "mb";
+        return std::make_unique<MbPolicy>(toleranceFrom(name, options), label);
+    }
+    if (name == "cmu") {
+        rejectUnknown(name, options, {"eps_deg"});
+        return std::make_unique<CmuPolicy>(toleranceFrom(name, options));
+    }
+    if (name == "newton") {
+        rejectUnknown(name, options, {"eps_deg"});
+        return std::make_unique<NewtonPolicy>(toleranceFrom(name, options));
+    }
+    if (name == "omni") {
+        rejectUnknown(name, options, {});
+        return std::make_unique<OmniPolicy>();
+    }
+    if (name == "oracle") {
+        rejectUnknown(name, options, {"seeds", "max_turn_cycles", "theta_step_deg"});
+        std::vector<PolicySpec> seed_specs = defaultComparisonSpecs();
+        if (auto it = options.find("seeds"); it != options.end()) {
+            seed_specs.clear();
+            if (it->second != "none") {
+                // '+' separates seeds inside one option value: seeds=mb+cmu
+                std::stringstream ss(it->second);
+                std::string one;
+                while (std::getline(ss, one, '+')) seed_specs.push_back(parsePolicySpec(one));
+            }
+        }
+        std::vector<std::unique_ptr<InterceptPolicy>> seeds;
+        for (const auto& s : seed_specs) {
+            if (s.name == "oracle") throw std::invalid_argument("the oracle cannot seed itself");
+            seeds.push_back(makeInterceptPolicy(s));
+        }
+        OracleGrid grid;
+        if (auto it = options.find("max_turn_cycles"); it != options.end())
+            grid.max_turn_cycles = static_cast<int>(number(name, it->first, it->second));
+        if (auto it = options.find("theta_step_deg"); it != options.end())
+            grid.theta_step_deg = number(name, it->first, it->second);
+        return std::make_unique<OraclePolicy>(std::move(grid), std::move(seeds));
+    }
+    // The learnt policy (skills/intercept/learnt_*) is added here or registers itself.
+    if (auto it = extraMakers().find(name); it != extraMakers().end()) return it->second(options);
+    throw std::invalid_argument("unknown intercept policy '" + name + "'");
+}
+
+std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const PolicySpec& spec) {
+    return makeInterceptPolicy(spec.name, spec.options);
+}
+
+bool registerInterceptPolicy(const std::string& name, PolicyMaker maker) {
+    for (const auto& n : {"mb", "cmu", "newton", "omni", "oracle"})
+        if (name == n) return false;
+    return extraMakers().emplace(name, std::move(maker)).second;
+}
+
+std::vector<std::string> interceptPolicyNames() {
+    std::vector<std::string> names{"mb", "cmu", "newton", "omni", "oracle"};
+    for (const auto& [n, m] : extraMakers()) names.push_back(n);
+    return names;
+}
+
+}  // namespace rc2d::skills

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "skills/intercept/intercept_policy.h"
+
+namespace rc2d::skills {
+
+/// Options of one policy, key=value strings (e.g. {"eps_deg", "5"}); "model" names a file.
+using PolicyOptions = std::map<std::string, std::string>;
+
+/// A policy name with its options, as written on the command line: "mb", "mb:eps_deg=5",
+/// "learnt:model=out/v.bin".
+struct PolicySpec {
+    std::string name;
+    PolicyOptions options;
+    /// The spec back as a string (name[:k=v,...]).
+    std::string str() const;
+};
+
+/// Parses "name[:key=value[,key=value...]]". Throws std::invalid_argument on a malformed spec
+/// (start-up only).
+PolicySpec parsePolicySpec(const std::string& text);
+
+/// Makes a policy by name. Built-ins: mb (options eps_deg=<deg> for a fixed tolerance,
+/// default the Brainstormers max(0.3 rad, asin(1/d))), cmu, newton (same eps option), omni,
+/// oracle (seeds=a+b+... or none; default: every spec in defaultComparisonSpecs()). Throws
+/// std::invalid_argument for an unknown name or option (start-up only, never in the cycle).
+std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const std::string& name,
+                                                     const PolicyOptions& options = {});
+/// Same from a parsed spec.
+std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const PolicySpec& spec);
+
+/// A maker for an extra policy (the learnt one registers itself here or in the factory table).
+using PolicyMaker = std::function<std::unique_ptr<InterceptPolicy>(const PolicyOptions&)>;
+/// Registers an extra policy name; returns false if the name is taken.
+bool registerInterceptPolicy(const std::string& name, PolicyMaker maker);
+
+/// Every name makeInterceptPolicy accepts (built-ins first, then registered ones).
+std::vector<std::string> interceptPolicyNames();
+
+/// The non-oracle policies of `rc2d eval --policy all` and the oracle's default seeds:
+/// mb, mb:eps_deg=5, cmu, newton, omni.
+std::vector<PolicySpec> defaultComparisonSpecs();
+
+}  // namespace rc2d::skills

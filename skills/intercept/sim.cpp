@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#include "skills/intercept/sim.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+
+#include "worldmodel/physics/control.h"
+#include "worldmodel/physics/formulas.h"
+#include "worldmodel/physics/step.h"
+
+namespace rc2d::skills {
+
+using geom::Vec2;
+namespace ph = rc2d::physics;
+
+void SimState::advance(const ph::Model& model, const ph::BodyCommand& cmd, ph::Rng& rng) {
+    std::array<ph::PlayerCommands, 1> cmds;
+    cmds[0].body = cmd;
+    ph::step(model, ball, std::span<ph::PlayerState>(&self, 1),
+             std::span<const ph::PlayerCommands>(cmds), rng);
+}
+
+double kickableArea(const ph::Model& model, const ph::PlayerState& self) {
+    return ph::kickableArea(model, self);
+}
+
+bool SimState::kickable(const ph::Model& model) const {
+    return ph::ballKickable(model, ball, self);
+}
+
+SimState simStateOf(const InterceptContext& ctx) { return SimState{ctx.ball, ctx.self}; }
+
+void predictBall(const ph::Model& model, const ph::BallState& ball, int horizon,
+                 std::vector<Vec2>& out) {
+    out.clear();
+    out.reserve(static_cast<std::size_t>(horizon) + 1);
+    ph::BallState b = ball;
+    ph::Rng rng(0);
+    out.push_back(b.pos);
+    for (int t = 1; t <= horizon; ++t) {
+        ph::step(model, b, std::span<ph::PlayerState>(), std::span<const ph::PlayerCommands>(),
+                 rng);
+        out.push_back(b.pos);
+    }
+}
+
+void reachBoundTable(const ph::Model& model, const ph::PlayerState& self, int horizon,
+                     std::vector<double>& out) {
+    out.assign(static_cast<std::size_t>(horizon) + 1, 0.0);
+    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    const double a = ph::maxDashAccel(model, self);
+    // The slowness factor only ever lowers the cap (default 1), so the type's cap bounds it.
+    const double vmax = type.player_speed_max;
+    const double decay = type.player_decay;
+    // u_1 <= min(vmax, |v0| + a); u_j <= min(vmax, decay * u_{j-1} + a): the displacement of
+    // each cycle is the velocity after acceleration and clamp (MPObject::_inc), noise off.
+    double u = std::min(vmax, self.vel.norm() + a);
+    double sum = 0.0;
+    for (int r = 1; r <= horizon; ++r) {
+        sum += u;
+        out[static_cast<std::size_t>(r)] = sum;
+        u = std::min(vmax, decay * u + a);
+    }
+}
+
+double reachBound(const ph::Model& model, const ph::PlayerState& self, int r) {
+    std::vector<double> t;
+    reachBoundTable(model, self, r, t);
+    return t.back();
+}
+
+double TurnTolerance::epsRad(double d) const {
+    if (!brainstormers) return fixed_rad;
+    // asin(1/d): the angle at which a straight run misses a point d metres away by 1 m.
+    const double a = d > 1.0 ? std::asin(1.0 / d) : geom::kPi / 2.0;
+    return std::max(fixed_rad, a);
+}
+
+ph::BodyCommand turnOrDash(const ph::Model& model, const ph::PlayerState& self, Vec2 target,
+                           const TurnTolerance& tol) {
+    const Vec2 to = target - self.pos;
+    const double err = geom::normalizeRad(to.angleRad() - self.body_rad);
+    if (std::abs(err) > tol.epsRad(to.norm())) {
+        return ph::Turn{ph::turnMomentDegFor(model, self, err)};
+    }
+    return ph::Dash{model.server.max_dash_power, 0.0};
+}
+
+}  // namespace rc2d::skills

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "skills/intercept/intercept_policy.h"
+#include "worldmodel/physics/command.h"
+#include "worldmodel/physics/model.h"
+#include "worldmodel/physics/rng.h"
+#include "worldmodel/physics/state.h"
+
+namespace rc2d::skills {
+
+/// How far ahead planners look, cycles: the episode limit of docs/intercept-benchmark.md.
+inline constexpr int kInterceptHorizon = 100;
+
+/// The small copyable prediction state every intercept planner steps forward: one ball and the
+/// player itself. advance() is physics::step() on exactly these two objects, the same call the
+/// episode simulator makes, so a plan's outcome and the simulated outcome agree bit for bit in
+/// the noise-free setting.
+struct SimState {
+    physics::BallState ball;
+    physics::PlayerState self;
+
+    /// One server cycle with `cmd` as the player's body command (noise comes from rng; planners
+    /// pass a noise-free model, so rng is never drawn from).
+    void advance(const physics::Model& model, const physics::BodyCommand& cmd, physics::Rng& rng);
+    /// True when the ball is kickable: |ball - self| <= kickable_area of the player's type
+    /// (the episode end of docs/intercept-benchmark.md; Player::kick's test, edge included).
+    bool kickable(const physics::Model& model) const;
+};
+
+/// The state a policy sees, as a SimState.
+SimState simStateOf(const InterceptContext& ctx);
+
+/// kickable_area of the player's type, m.
+double kickableArea(const physics::Model& model, const physics::PlayerState& self);
+
+/// Fills out[t] with the ball position t cycles ahead, t = 0..horizon, stepping the ball alone
+/// through physics::step (no player, so no collisions).
+void predictBall(const physics::Model& model, const physics::BallState& ball, int horizon,
+                 std::vector<geom::Vec2>& out);
+
+/// Admissible upper bound on the distance the player can move in r cycles from its state:
+/// sum over cycles of min(speed_max, decayed speed + geometric sum of the largest dash
+/// acceleration). No action sequence moves the player further (MPObject::_inc order).
+double reachBound(const physics::Model& model, const physics::PlayerState& self, int r);
+
+/// Table form of reachBound: out[r] for r = 0..horizon.
+void reachBoundTable(const physics::Model& model, const physics::PlayerState& self, int horizon,
+                     std::vector<double>& out);
+
+/// How the turn-or-dash rule picks its angle tolerance.
+struct TurnTolerance {
+    bool brainstormers = true;  ///< eps = max(min_rad, asin(1/d)) (d < 1: pi/2)
+    double fixed_rad = 0.3;     ///< used when !brainstormers; also the floor min_rad
+    /// The tolerance for a target at distance d metres, radians.
+    double epsRad(double d) const;
+};
+
+/// The paper's per-cycle rule (Algorithm 1's inner rule): if the angle between the body and the
+/// direction to `target` exceeds eps, turn towards it (the largest turn the inertia allows),
+/// else dash at full power forwards.
+physics::BodyCommand turnOrDash(const physics::Model& model, const physics::PlayerState& self,
+                                geom::Vec2 target, const TurnTolerance& tol);
+
+/// Simulates `rule` (a callable SimState -> BodyCommand) from s for at most `cycles` cycles and
+/// returns the first cycle j in [0, cycles] at whose start the ball is kickable, or -1.
+template <class Rule>
+int rollout(const physics::Model& model, SimState s, int cycles, Rule&& rule, physics::Rng& rng) {
+    for (int j = 0; j <= cycles; ++j) {
+        if (s.kickable(model)) return j;
+        if (j == cycles) break;
+        s.advance(model, rule(s, j), rng);
+    }
+    return -1;
+}
+
+}  // namespace rc2d::skills
