@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include "learning/train_config.h"
+
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "learning/valuefn/case_base_value.h"
+#include "learning/valuefn/grid_value.h"
+#include "learning/valuefn/mlp_value.h"
+
+namespace rc2d::learn {
+
+namespace {
+
+template <class T>
+void get(const toml::table& t, std::string_view section, std::string_view key, T& out,
+         const std::string& origin) {
+    const toml::node_view<const toml::node> n =
+        section.empty() ? t[key] : t[section][key];
+    if (!n) return;
+    if constexpr (std::is_same_v<T, bool>) {
+        if (auto v = n.value<bool>()) { out = *v; return; }
+    } else if constexpr (std::is_integral_v<T>) {
+        if (auto v = n.value<std::int64_t>()) { out = static_cast<T>(*v); return; }
+    } else if constexpr (std::is_floating_point_v<T>) {
+        if (auto v = n.value<double>()) { out = *v; return; }
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        if (auto v = n.value<std::string>()) { out = *v; return; }
+    } else {
+        if (const auto* arr = n.as_array()) {
+            out.clear();
+            for (const auto& e : *arr) {
+                auto v = e.value<typename T::value_type>();
+                if (!v) throw std::runtime_error(origin + ": [" + std::string(section) + "] " +
+                                                 std::string(key) + ": bad array element");
+                out.push_back(*v);
+            }
+            return;
+        }
+    }
+    throw std::runtime_error(origin + ": [" + std::string(section) + "] " + std::string(key) +
+                             ": wrong type");
+}
+
+}  // namespace
+
+TrainConfig parseTrainConfig(const std::string& text, const std::string& origin) {
+    toml::table t;
+    try {
+        t = toml::parse(text, origin);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream s;
+        s << origin << ": " << e.description() << " at line " << e.source().begin.line;
+        throw std::runtime_error(s.str());
+    }
+    TrainConfig c;
+    c.source_text = text;
+    get(t, "", "name", c.name, origin);
+    get(t, "", "seed", c.seed, origin);
+    get(t, "", "threads", c.threads, origin);
+    get(t, "", "noisy", c.noisy, origin);
+    get(t, "value", "kind", c.value_kind, origin);
+    get(t, "value", "layers", c.mlp_layers, origin);
+    get(t, "value", "grid_nodes", c.grid_nodes, origin);
+    get(t, "value", "grid_mode", c.grid_mode, origin);
+    get(t, "value", "capacity", c.cb_capacity, origin);
+    get(t, "value", "k", c.cb_k, origin);
+    get(t, "value", "merge_radius", c.cb_merge_radius, origin);
+    get(t, "value", "initial_value", c.initial_value, origin);
+    get(t, "value", "output_offset", c.mlp_offset, origin);
+    get(t, "value", "output_scale", c.mlp_scale, origin);
+    get(t, "algorithm", "kind", c.algorithm, origin);
+    get(t, "algorithm", "target", c.target, origin);
+    get(t, "algorithm", "td_rate", c.td_rate, origin);
+    get(t, "algorithm", "td_batch", c.td_batch, origin);
+    get(t, "algorithm", "epsilon", c.epsilon, origin);
+    get(t, "algorithm", "fit_epochs", c.fit_epochs, origin);
+    get(t, "algorithm", "buffer_states", c.buffer_states, origin);
+    get(t, "schedule", "episodes", c.episodes, origin);
+    get(t, "schedule", "episodes_per_iteration", c.episodes_per_iteration, origin);
+    get(t, "schedule", "eval_every", c.eval_every, origin);
+    get(t, "schedule", "eval_count", c.eval_count, origin);
+    get(t, "schedule", "eval_seed", c.eval_seed, origin);
+    std::string set = "classic";
+    get(t, "actions", "set", set, origin);
+    if (set != "classic" && set != "modern")
+        throw std::runtime_error(origin + ": [actions] set must be classic or modern");
+    c.actions.action_set = set == "modern" ? skills::ActionSet::Modern : skills::ActionSet::Classic;
+    get(t, "actions", "turn_step_deg", c.actions.turn_step_deg, origin);
+    get(t, "actions", "dash_powers", c.actions.dash_powers, origin);
+    get(t, "actions", "dash_dirs_deg", c.actions.dash_dirs_deg, origin);
+    get(t, "shaping", "enabled", c.shaping, origin);
+    get(t, "shaping", "growth", c.shaping_growth, origin);
+    get(t, "shaping", "max_factor", c.shaping_max, origin);
+    get(t, "active", "share", c.sampler.active_share, origin);
+    get(t, "active", "candidates", c.sampler.active_candidates, origin);
+    get(t, "weak", "share", c.sampler.weak_share, origin);
+    get(t, "weak", "probe", c.weak_probe, origin);
+    get(t, "weak", "jitter", c.sampler.weak_jitter, origin);
+    if (c.value_kind != "grid" && c.value_kind != "casebase" && c.value_kind != "mlp")
+        throw std::runtime_error(origin + ": [value] kind must be grid, casebase or mlp");
+    if (c.algorithm != "td1" && c.algorithm != "fvi")
+        throw std::runtime_error(origin + ": [algorithm] kind must be td1 or fvi");
+    if (c.target != "backup" && c.target != "mc" && c.target != "min")
+        throw std::runtime_error(origin + ": [algorithm] target must be backup, mc or min");
+    if (c.episodes_per_iteration < 1 || c.episodes < 1 || c.eval_every < 1 || c.eval_count < 1)
+        throw std::runtime_error(origin + ": [schedule] counts must be positive");
+    return c;
+}
+
+TrainConfig loadTrainConfig(const std::string& path) {
+    std::ifstream f(path);
+    if (!f) throw std::runtime_error(path + ": cannot open");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return parseTrainConfig(ss.str(), path);
+}
+
+std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c) {
+    if (c.value_kind == "grid") {
+        if (c.grid_nodes.size() != 6) throw std::runtime_error("grid_nodes needs 6 entries");
+        return std::make_unique<valuefn::GridValue>(
+            c.grid_nodes,
+            c.grid_mode == "cell" ? valuefn::GridValue::Mode::Cell : valuefn::GridValue::Mode::Multilinear,
+            c.initial_value);
+    }
+    if (c.value_kind == "casebase")
+        return std::make_unique<valuefn::CaseBaseValue>(valuefn::CaseBaseValue::Config{
+            .dim = 6, .capacity = c.cb_capacity, .k = c.cb_k, .merge_radius = c.cb_merge_radius,
+            .initial_value = c.initial_value});
+    if (c.mlp_layers.empty() || c.mlp_layers.front() != 6)
+        throw std::runtime_error("mlp layers must start with 6 inputs");
+    return std::make_unique<valuefn::MlpValue>(valuefn::MlpValue::Config{
+        .layers = c.mlp_layers, .output_offset = c.mlp_offset, .output_scale = c.mlp_scale,
+        .seed = c.seed});
+}
+
+}  // namespace rc2d::learn

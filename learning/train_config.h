@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/start_sampler.h"
+#include "learning/valuefn/value_function.h"
+#include "skills/intercept/learnt_policy.h"
+
+namespace rc2d::learn {
+
+/// Everything a training run needs, read from a TOML file in config/learn/ (see the comments
+/// there for each key). Units: episodes, cycles, normalised state units.
+struct TrainConfig {
+    std::string name = "run";
+    std::uint64_t seed = 1;
+    int threads = 2;
+    bool noisy = false;  ///< train in the noisy model (the lookahead still plans noise-free)
+
+    // [value]
+    std::string value_kind = "mlp";  ///< grid | casebase | mlp
+    std::vector<int> mlp_layers{6, 24, 1};
+    std::vector<int> grid_nodes{4, 4, 4, 4, 4, 5};
+    std::string grid_mode = "multilinear";  ///< multilinear | cell
+    int cb_capacity = 2000;
+    int cb_k = 4;
+    double cb_merge_radius = 0.02;
+    double initial_value = 0.0;  ///< grid / case base start value (0 = optimistic exploration)
+    double mlp_offset = 10.0, mlp_scale = 10.0;
+
+    // [algorithm]
+    std::string algorithm = "fvi";  ///< td1 | fvi
+    std::string target = "min";     ///< fvi targets: backup | mc | min
+    double td_rate = 0.1;           ///< td1 step size; <= 0 = sample averaging
+    int td_batch = 32;              ///< td1: episodes run in parallel between updates
+    double epsilon = 0.05;          ///< exploration
+    int fit_epochs = 100;           ///< fvi: RPROP epochs per iteration
+    std::size_t buffer_states = 60000;
+
+    // [schedule]
+    std::int64_t episodes = 10000;
+    int episodes_per_iteration = 1000;
+    int eval_every = 1;            ///< iterations between held-out evaluations
+    int eval_count = 300;
+    std::uint64_t eval_seed = 777;  ///< held-out set: canonical draws with this seed
+
+    // [actions]
+    skills::LearntActionConfig actions;
+
+    // [shaping]
+    bool shaping = false;
+    double shaping_growth = 1.05;
+    double shaping_max = 2.0;
+
+    // [active] / [weak]
+    StartSamplerConfig sampler;
+    int weak_probe = 0;  ///< situations probed per evaluation for losses against MB
+
+    std::string source_text;  ///< the TOML text, stored with the run to check a resume
+};
+
+/// Parses a TOML config; throws std::runtime_error naming the file and key on bad input
+/// (start-up only).
+TrainConfig loadTrainConfig(const std::string& path);
+/// Same, from text (tests).
+TrainConfig parseTrainConfig(const std::string& text, const std::string& origin);
+
+/// A fresh value function as the config describes it.
+std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c);
+
+}  // namespace rc2d::learn

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+#include "learning/train_episode.h"
+
+#include <algorithm>
+#include <thread>
+
+#include "learning/situations.h"
+
+namespace rc2d::learn {
+
+namespace ph = rc2d::physics;
+
+skills::SimState simStateOfSituation(const Situation& s) {
+    // The evaluation harness's conversion, so training and evaluation start identically.
+    static const physics::Model kModel =
+        physics::Model::withDefaultType(params::ServerParams::v19Defaults());
+    return skills::SimState{ballStateOf(s), playerStateOf(s, kModel)};
+}
+
+std::vector<double> TrainingEpisode::returns() const {
+    std::vector<double> g(visited.size());
+    // A failed episode is charged like the benchmark charges it: every remaining cycle up to
+    // the limit, which is what the visited states already paid (the last state pays nothing
+    // extra), so the tail sum is the right target either way.
+    double acc = 0.0;
+    for (std::size_t k = visited.size(); k-- > 0;) {
+        acc += visited[k].cost;
+        g[k] = acc;
+    }
+    return g;
+}
+
+TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& noise_free,
+                                   const skills::SimState& start, const valuefn::ValueFunction& v,
+                                   const skills::LearntActionConfig& cfg, double epsilon,
+                                   ph::Rng& rng) {
+    TrainingEpisode ep;
+    std::vector<skills::LearntAction> actions;
+    skills::SimState s = start;
+    for (int k = 0; k <= kMaxEpisodeCycles; ++k) {
+        if (s.kickable(model)) {
+            ep.cycles = k;
+            ep.success = true;
+            return ep;
+        }
+        if (k == kMaxEpisodeCycles) break;
+        int best = 0;
+        skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
+        if (epsilon > 0.0 && rng.bernoulli(epsilon)) {
+            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
+            best = pick(rng.engine());
+        }
+        const auto& a = actions[static_cast<std::size_t>(best)];
+        ep.visited.push_back({s, a.cost});
+        s.advance(model, a.command, rng);
+    }
+    ep.cycles = kMaxEpisodeCycles;
+    ep.success = false;
+    return ep;
+}
+
+int greedyEpisodeCycles(const ph::Model& model, const ph::Model& noise_free,
+                        const skills::SimState& start, const valuefn::ValueFunction& v,
+                        const skills::LearntActionConfig& cfg, ph::Rng& rng) {
+    std::vector<skills::LearntAction> actions;
+    skills::SimState s = start;
+    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
+        if (s.kickable(model)) return k;
+        int best = 0;
+        skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
+        s.advance(model, actions[static_cast<std::size_t>(best)].command, rng);
+    }
+    return kMaxEpisodeCycles;  // not kickable within the limit (or only at it): counted as 100
+}
+
+void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
+    const std::size_t t = static_cast<std::size_t>(std::max(1, threads));
+    if (t == 1 || n < 2) {
+        for (std::size_t i = 0; i < n; ++i) fn(i);
+        return;
+    }
+    // Interleaved assignment balances short and long episodes; each slot is still written by
+    // exactly one thread, so the outcome is independent of scheduling.
+    std::vector<std::thread> pool;
+    for (std::size_t w = 0; w < t; ++w)
+        pool.emplace_back([&, w] {
+            for (std::size_t i = w; i < n; i += t) fn(i);
+        });
+    for (auto& th : pool) th.join();
+}
+
+}  // namespace rc2d::learn

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "learning/episode.h"
+#include "learning/valuefn/value_function.h"
+#include "skills/intercept/learnt_policy.h"
+#include "skills/intercept/sim.h"
+
+namespace rc2d::learn {
+
+/// The SimState of a benchmark start situation (docs/intercept-benchmark.md: state at the start
+/// of cycle 0; body direction degrees -> radians; no pending accelerations).
+skills::SimState simStateOfSituation(const Situation& s);
+
+/// One visited state of a training episode and the cost paid for leaving it.
+struct VisitedState {
+    skills::SimState state;
+    double cost = 1.0;
+};
+
+/// A training episode: the states where the learner acted, and the outcome.
+struct TrainingEpisode {
+    std::vector<VisitedState> visited;
+    int cycles = 0;          ///< benchmark length (kMaxEpisodeCycles on failure)
+    bool success = false;
+    /// Realised cost-to-go from visited[k] (sum of costs from k on; failures count the cycles
+    /// to kMaxEpisodeCycles): the TD(1) / Monte Carlo target.
+    std::vector<double> returns() const;
+};
+
+/// Runs the greedy lookahead policy over v from `start` in `model` (noise comes from rng when
+/// the model is noisy). With probability epsilon a uniformly random action is taken instead
+/// (exploration). The lookahead itself always plans in `noise_free`.
+TrainingEpisode runTrainingEpisode(const physics::Model& model, const physics::Model& noise_free,
+                                   const skills::SimState& start, const valuefn::ValueFunction& v,
+                                   const skills::LearntActionConfig& cfg, double epsilon,
+                                   physics::Rng& rng);
+
+/// Length of a greedy episode only (no recording), benchmark convention.
+int greedyEpisodeCycles(const physics::Model& model, const physics::Model& noise_free,
+                        const skills::SimState& start, const valuefn::ValueFunction& v,
+                        const skills::LearntActionConfig& cfg, physics::Rng& rng);
+
+/// Calls fn(i) for i in [0, n) on `threads` threads, contiguous fixed chunks, so results that
+/// fn writes to slot i do not depend on timing (deterministic for any thread count).
+void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
+
+}  // namespace rc2d::learn

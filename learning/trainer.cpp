@@ -1,0 +1,473 @@
+// SPDX-License-Identifier: MIT
+#include "learning/trainer.h"
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "learning/situations.h"
+#include "learning/valuefn/value_file.h"
+#include "skills/intercept/mb_policy.h"
+
+namespace rc2d::learn {
+
+namespace fs = std::filesystem;
+namespace ph = rc2d::physics;
+using nlohmann::json;
+
+namespace {
+
+constexpr char kBufferMagic[8] = {'R', 'C', '2', 'D', 'B', 'U', 'F', '1'};
+
+std::string ckptName(int iteration, const char* ext) {
+    char b[64];
+    std::snprintf(b, sizeof b, "ckpt_%06d.%s", iteration, ext);
+    return b;
+}
+
+void putSim(valuefn::ByteWriter& w, const skills::SimState& s) {
+    for (double v : {s.ball.pos.x, s.ball.pos.y, s.ball.vel.x, s.ball.vel.y, s.self.pos.x,
+                     s.self.pos.y, s.self.vel.x, s.self.vel.y, s.self.body_rad})
+        w.put<double>(v);
+    w.put<std::int32_t>(s.self.type_index);
+}
+
+skills::SimState getSim(valuefn::ByteReader& r) {
+    skills::SimState s;
+    s.ball.pos.x = r.get<double>();
+    s.ball.pos.y = r.get<double>();
+    s.ball.vel.x = r.get<double>();
+    s.ball.vel.y = r.get<double>();
+    s.self.pos.x = r.get<double>();
+    s.self.pos.y = r.get<double>();
+    s.self.vel.x = r.get<double>();
+    s.self.vel.y = r.get<double>();
+    s.self.body_rad = r.get<double>();
+    s.self.pending_body_rad = s.self.body_rad;
+    s.self.type_index = r.get<std::int32_t>();
+    return s;
+}
+
+void putSituation(valuefn::ByteWriter& w, const Situation& s) {
+    w.put<std::int64_t>(s.id);
+    for (double v : {s.ball_x, s.ball_y, s.ball_vx, s.ball_vy, s.player_x, s.player_y, s.player_vx,
+                     s.player_vy, s.player_body_dir, s.stamina, s.effort, s.recovery})
+        w.put<double>(v);
+    w.put<std::int32_t>(s.player_type);
+}
+
+Situation getSituation(valuefn::ByteReader& r) {
+    Situation s;
+    s.id = r.get<std::int64_t>();
+    for (double* p : {&s.ball_x, &s.ball_y, &s.ball_vx, &s.ball_vy, &s.player_x, &s.player_y,
+                      &s.player_vx, &s.player_vy, &s.player_body_dir, &s.stamina, &s.effort,
+                      &s.recovery})
+        *p = r.get<double>();
+    s.player_type = r.get<std::int32_t>();
+    return s;
+}
+
+std::vector<std::uint8_t> readAll(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw std::runtime_error(path + ": cannot open");
+    return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+void writeTextAtomic(const std::string& path, const std::string& text) {
+    const std::string err = valuefn::writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    if (!err.empty()) throw std::runtime_error(err);
+}
+
+json curveToJson(const CurvePoint& p) {
+    return json{{"iteration", p.iteration}, {"episodes", p.episodes}, {"wall_s", p.wall_s},
+                {"eval_mean", p.eval_mean}, {"eval_failures", p.eval_failures},
+                {"train_mean", p.train_mean}, {"fit_mse", p.fit_mse},
+                {"turn_cost_factor", p.turn_cost_factor}, {"weak_pool", p.weak_pool},
+                {"start_kinds", {p.start_kinds[0], p.start_kinds[1], p.start_kinds[2]}}};
+}
+
+CurvePoint curveFromJson(const json& j) {
+    CurvePoint p;
+    p.iteration = j.at("iteration");
+    p.episodes = j.at("episodes");
+    p.wall_s = j.at("wall_s");
+    p.eval_mean = j.at("eval_mean");
+    p.eval_failures = j.at("eval_failures");
+    p.train_mean = j.at("train_mean");
+    p.fit_mse = j.at("fit_mse");
+    p.turn_cost_factor = j.at("turn_cost_factor");
+    p.weak_pool = j.at("weak_pool");
+    for (int k = 0; k < 3; ++k) p.start_kinds[k] = j.at("start_kinds").at(k);
+    return p;
+}
+
+int mbCycles(const ph::Model& nf, const Situation& sit) {
+    skills::MbPolicy mb(skills::TurnTolerance{});
+    skills::InterceptContext ctx;
+    ctx.model = &nf;
+    skills::SimState s = simStateOfSituation(sit);
+    ph::Rng rng(0);
+    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
+        if (s.kickable(nf)) return k;
+        ctx.self = s.self;
+        ctx.ball = s.ball;
+        s.advance(nf, mb.decide(ctx).command, rng);
+    }
+    return kMaxEpisodeCycles;
+}
+
+}  // namespace
+
+std::string curveCsv(const std::vector<CurvePoint>& curve) {
+    std::ostringstream s;
+    s << "iteration,episodes,wall_s,eval_mean,eval_failures,train_mean,fit_mse,turn_cost_factor,"
+         "weak_pool,starts_canonical,starts_active,starts_weak\n";
+    s.precision(6);
+    for (const auto& p : curve)
+        s << p.iteration << "," << p.episodes << "," << p.wall_s << "," << p.eval_mean << ","
+          << p.eval_failures << "," << p.train_mean << "," << p.fit_mse << ","
+          << p.turn_cost_factor << "," << p.weak_pool << "," << p.start_kinds[0] << ","
+          << p.start_kinds[1] << "," << p.start_kinds[2] << "\n";
+    return s.str();
+}
+
+Trainer::Trainer(TrainConfig cfg, TrainRunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {
+    model_ = ph::Model::withDefaultType(params::ServerParams::v19Defaults());
+    nf_ = model_.noiseFree();
+    if (!cfg_.noisy) model_ = nf_;
+    sampler_ = std::make_unique<StartSampler>(cfg_.sampler, nf_);
+    // The held-out set: canonical draws from their own seed, never used for training starts.
+    heldout_ = generateSituations(cfg_.eval_count, cfg_.eval_seed, model_.server);
+}
+
+Trainer::~Trainer() = default;
+
+std::string Trainer::metadata() const {
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    return skills::learntMetadata(a, "run " + cfg_.name + " iteration " + std::to_string(st_.iteration) +
+                                         " episodes " + std::to_string(st_.episodes));
+}
+
+void Trainer::startFresh() {
+    fs::create_directories(opt_.out_dir);
+    if (fs::exists(fs::path(opt_.out_dir) / "state.json"))
+        throw std::runtime_error(opt_.out_dir + " already holds a run; pass --resume to continue it");
+    v_ = makeValueFunction(cfg_);
+    st_ = TrainState{};
+    writeTextAtomic((fs::path(opt_.out_dir) / "config.toml").string(), cfg_.source_text);
+}
+
+void Trainer::loadCheckpoint() {
+    const fs::path dir(opt_.out_dir);
+    const std::string sp = (dir / "state.json").string();
+    if (!fs::exists(sp)) {
+        // Killed before the first checkpoint: nothing to lose, start over.
+        fs::remove(dir / "config.toml");
+        startFresh();
+        return;
+    }
+    json j;
+    try {
+        std::ifstream f(sp);
+        j = json::parse(f);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(sp + ": " + e.what());
+    }
+    if (j.at("version") != 1) throw std::runtime_error(sp + ": unsupported state version");
+    if (j.at("config_text").get<std::string>() != cfg_.source_text)
+        throw std::runtime_error(sp + ": the config differs from the one the run started with");
+    st_.iteration = j.at("iteration");
+    st_.episodes = j.at("episodes");
+    st_.wall_s = j.at("wall_s");
+    st_.turn_cost_factor = j.at("turn_cost_factor");
+    st_.best_eval = j.at("best_eval");
+    st_.best_iteration = j.at("best_iteration");
+    for (int k = 0; k < 3; ++k) st_.start_kinds[k] = j.at("start_kinds").at(k);
+    for (const auto& c : j.at("curve")) st_.curve.push_back(curveFromJson(c));
+    auto lv = valuefn::loadValue((dir / j.at("value_file").get<std::string>()).string());
+    if (!lv) throw std::runtime_error(lv.message());
+    v_ = std::move(lv.value().value);
+
+    const std::string bp = (dir / j.at("buffer_file").get<std::string>()).string();
+    const auto bytes = readAll(bp);
+    if (bytes.size() < 12 || std::memcmp(bytes.data(), kBufferMagic, 8) != 0)
+        throw std::runtime_error(bp + ": not a buffer checkpoint");
+    std::uint32_t stored = 0;
+    std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+    if (stored != valuefn::crc32Of(bytes.data(), bytes.size() - 4))
+        throw std::runtime_error(bp + ": checksum mismatch");
+    valuefn::ByteReader r(bytes.data() + 8, bytes.size() - 12);
+    const auto nb = r.get<std::uint64_t>();
+    buffer_next_ = r.get<std::uint64_t>();
+    buffer_.clear();
+    for (std::uint64_t i = 0; i < nb && !r.failed(); ++i) {
+        BufferEntry e;
+        e.s = getSim(r);
+        e.ret = r.get<double>();
+        buffer_.push_back(e);
+    }
+    const auto nw = r.get<std::uint64_t>();
+    std::vector<Situation> weak;
+    std::vector<double> loss;
+    for (std::uint64_t i = 0; i < nw && !r.failed(); ++i) {
+        weak.push_back(getSituation(r));
+        loss.push_back(r.get<double>());
+    }
+    const auto weak_next = r.get<std::uint64_t>();
+    if (r.failed() || !r.atEnd()) throw std::runtime_error(bp + ": truncated or inconsistent");
+    sampler_->setWeakPool(std::move(weak), std::move(loss), weak_next);
+    // Remove leftovers a kill may have written after this checkpoint.
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("ckpt_", 0) == 0 && n != j.at("value_file") && n != j.at("buffer_file"))
+            fs::remove(e.path());
+    }
+}
+
+void Trainer::writeCheckpoint() {
+    const fs::path dir(opt_.out_dir);
+    const std::string vname = ckptName(st_.iteration, "value");
+    const std::string bname = ckptName(st_.iteration, "buffer");
+    std::string err = valuefn::saveValue((dir / vname).string(), *v_, metadata());
+    if (!err.empty()) throw std::runtime_error(err);
+    valuefn::ByteWriter w;
+    for (char c : kBufferMagic) w.put<char>(c);
+    w.put<std::uint64_t>(buffer_.size());
+    w.put<std::uint64_t>(buffer_next_);
+    for (const auto& e : buffer_) {
+        putSim(w, e.s);
+        w.put<double>(e.ret);
+    }
+    w.put<std::uint64_t>(sampler_->weakPool().size());
+    for (std::size_t i = 0; i < sampler_->weakPool().size(); ++i) {
+        putSituation(w, sampler_->weakPool()[i]);
+        w.put<double>(sampler_->weakLoss()[i]);
+    }
+    w.put<std::uint64_t>(sampler_->weakNext());
+    w.put<std::uint32_t>(valuefn::crc32Of(w.bytes().data(), w.bytes().size()));
+    err = valuefn::writeFileAtomic((dir / bname).string(), w.bytes());
+    if (!err.empty()) throw std::runtime_error(err);
+
+    json j;
+    j["version"] = 1;
+    j["config_text"] = cfg_.source_text;
+    j["iteration"] = st_.iteration;
+    j["episodes"] = st_.episodes;
+    j["wall_s"] = st_.wall_s;
+    j["turn_cost_factor"] = st_.turn_cost_factor;
+    j["best_eval"] = st_.best_eval;
+    j["best_iteration"] = st_.best_iteration;
+    j["start_kinds"] = {st_.start_kinds[0], st_.start_kinds[1], st_.start_kinds[2]};
+    j["curve"] = json::array();
+    for (const auto& p : st_.curve) j["curve"].push_back(curveToJson(p));
+    j["value_file"] = vname;
+    j["buffer_file"] = bname;
+    // state.json is the commit point: written last, atomically.
+    writeTextAtomic((dir / "state.json").string(), j.dump(1));
+    writeTextAtomic((dir / "curve.csv").string(), curveCsv(st_.curve));
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("ckpt_", 0) == 0 && n != vname && n != bname) fs::remove(e.path());
+    }
+}
+
+void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
+    // Episode-based TD(1) (the paper's Algorithm 2): every visited state moves towards the
+    // realised cost-to-go of its episode, episodes in index order.
+    for (const auto& ep : eps) {
+        const auto g = ep.returns();
+        for (std::size_t k = 0; k < ep.visited.size(); ++k) {
+            const auto x = skills::encodeSim(ep.visited[k].state);
+            v_->update(x, g[k], cfg_.td_rate);
+        }
+    }
+}
+
+double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
+    // Fitted value iteration: a ring buffer of visited states; every iteration recomputes each
+    // state's one-step lookahead backup under the current V and refits V to them in batch.
+    for (const auto& ep : eps) {
+        const auto g = ep.returns();
+        for (std::size_t k = 0; k < ep.visited.size(); ++k) {
+            BufferEntry e{ep.visited[k].state, g[k]};
+            if (buffer_.size() < cfg_.buffer_states) {
+                buffer_.push_back(e);
+            } else {
+                buffer_[buffer_next_] = e;
+                buffer_next_ = (buffer_next_ + 1) % buffer_.size();
+            }
+        }
+    }
+    const std::size_t n = buffer_.size();
+    Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 6);
+    Eigen::VectorXd y(static_cast<Eigen::Index>(n));
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    std::vector<std::vector<skills::LearntAction>> scratch(static_cast<std::size_t>(std::max(1, cfg_.threads)));
+    parallelFor(n, cfg_.threads, [&](std::size_t i) {
+        std::vector<skills::LearntAction> actions;
+        const auto& e = buffer_[i];
+        const double backup = std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
+                                         double(kMaxEpisodeCycles));
+        double t = backup;
+        if (cfg_.target == "mc") t = e.ret;
+        else if (cfg_.target == "min") t = std::min(backup, e.ret);
+        const auto x = skills::encodeSim(e.s);
+        const auto row = static_cast<Eigen::Index>(i);
+        for (int c = 0; c < 6; ++c) X(row, c) = x[static_cast<std::size_t>(c)];
+        y(row) = t;
+    });
+    valuefn::FitOptions fo;
+    fo.epochs = cfg_.fit_epochs;
+    fo.threads = cfg_.threads;
+    fo.rate = cfg_.td_rate;
+    return v_->fit(X, y, fo).final_mse;
+}
+
+void Trainer::evaluate(CurvePoint& p) {
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    std::vector<int> cyc(heldout_.size());
+    parallelFor(heldout_.size(), cfg_.threads, [&](std::size_t i) {
+        ph::Rng rng(0);
+        cyc[i] = greedyEpisodeCycles(nf_, nf_, simStateOfSituation(heldout_[i]), *v_, a, rng);
+    });
+    double sum = 0.0;
+    int fails = 0;
+    for (int c : cyc) {
+        sum += c;
+        fails += c >= kMaxEpisodeCycles;
+    }
+    p.eval_mean = sum / static_cast<double>(cyc.size());
+    p.eval_failures = fails;
+}
+
+void Trainer::probeWeak() {
+    // Closing the loop: fresh canonical situations where the learner is slower than MB join
+    // the weak-region pool, weighted by the cycles lost.
+    const int n = cfg_.weak_probe;
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    std::vector<Situation> sits(static_cast<std::size_t>(n));
+    std::vector<double> loss(static_cast<std::size_t>(n));
+    parallelFor(sits.size(), cfg_.threads, [&](std::size_t i) {
+        ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5EEDULL, static_cast<std::uint64_t>(st_.iteration) * 100003ULL + i));
+        sits[i] = drawCanonicalSituation(rng, nf_, static_cast<std::int64_t>(i));
+        ph::Rng r0(0);
+        const int l = greedyEpisodeCycles(nf_, nf_, simStateOfSituation(sits[i]), *v_, a, r0);
+        loss[i] = l - mbCycles(nf_, sits[i]);
+    });
+    for (std::size_t i = 0; i < sits.size(); ++i) sampler_->addWeak(sits[i], loss[i]);
+}
+
+void Trainer::iterate() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t n =
+        std::min<std::int64_t>(cfg_.episodes_per_iteration, cfg_.episodes - st_.episodes);
+    std::vector<Situation> starts(static_cast<std::size_t>(n));
+    std::vector<int> kinds(starts.size());
+    parallelFor(starts.size(), cfg_.threads, [&](std::size_t i) {
+        starts[i] = sampler_->draw(cfg_.seed, static_cast<std::uint64_t>(st_.episodes) + i, &kinds[i]);
+    });
+    for (int k : kinds) ++st_.start_kinds[k];
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    auto runBatch = [&](std::size_t b0, std::size_t b1) {
+        std::vector<TrainingEpisode> eps(b1 - b0);
+        parallelFor(eps.size(), cfg_.threads, [&](std::size_t i) {
+            const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
+            ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
+            eps[i] = runTrainingEpisode(model_, nf_, simStateOfSituation(starts[b0 + i]), *v_, a,
+                                        cfg_.epsilon, rng);
+        });
+        return eps;
+    };
+    CurvePoint p;
+    double len_sum = 0.0;
+    if (cfg_.algorithm == "td1") {
+        const std::size_t batch = static_cast<std::size_t>(std::max(1, cfg_.td_batch));
+        for (std::size_t b0 = 0; b0 < starts.size(); b0 += batch) {
+            const auto eps = runBatch(b0, std::min(starts.size(), b0 + batch));
+            for (const auto& e : eps) len_sum += e.cycles;
+            updateTd1(eps);
+        }
+    } else {
+        const auto eps = runBatch(0, starts.size());
+        for (const auto& e : eps) len_sum += e.cycles;
+        p.fit_mse = updateFvi(eps);
+    }
+    st_.episodes += n;
+    ++st_.iteration;
+    p.iteration = st_.iteration;
+    p.episodes = st_.episodes;
+    p.train_mean = n > 0 ? len_sum / static_cast<double>(n) : 0.0;
+    const bool last = st_.episodes >= cfg_.episodes;
+    if (st_.iteration % cfg_.eval_every == 0 || last) {
+        evaluate(p);
+        p.turn_cost_factor = st_.turn_cost_factor;
+        if (p.eval_mean < st_.best_eval - 1e-9) {
+            st_.best_eval = p.eval_mean;
+            st_.best_iteration = st_.iteration;
+            const std::string err = valuefn::saveValue(
+                (fs::path(opt_.out_dir) / "model_best.rc2dv").string(), *v_, metadata());
+            if (!err.empty()) throw std::runtime_error(err);
+            // Adaptive shaping: each improvement makes turning dearer (up to max_factor).
+            if (cfg_.shaping)
+                st_.turn_cost_factor = std::min(cfg_.shaping_max, st_.turn_cost_factor * cfg_.shaping_growth);
+        }
+        if (cfg_.weak_probe > 0 && cfg_.sampler.weak_share > 0.0) probeWeak();
+        p.weak_pool = sampler_->weakPool().size();
+        for (int k = 0; k < 3; ++k) p.start_kinds[k] = st_.start_kinds[k];
+        st_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        p.wall_s = st_.wall_s;
+        st_.curve.push_back(p);
+    } else {
+        st_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    writeCheckpoint();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress(st_.curve.empty() ? p : st_.curve.back(), dt > 0 ? double(n) / dt : 0.0);
+}
+
+void Trainer::progress(const CurvePoint& p, double eps_per_s) const {
+    if (!opt_.progress) return;
+    const double frac = double(st_.episodes) / double(cfg_.episodes);
+    const int width = 30, fill = static_cast<int>(frac * width);
+    std::string bar(static_cast<std::size_t>(fill), '#');
+    bar.resize(static_cast<std::size_t>(width), '.');
+    std::fprintf(stderr, "%s[%s] %5.1f%% it %d ep %lld | %.0f ep/s | eval %.3f (best %.3f @%d) | turn x%.3f%s",
+                 isatty(2) ? "\r" : "", bar.c_str(), 100.0 * frac, st_.iteration,
+                 static_cast<long long>(st_.episodes), eps_per_s, p.eval_mean, st_.best_eval,
+                 st_.best_iteration, st_.turn_cost_factor, isatty(2) ? "" : "\n");
+    std::fflush(stderr);
+}
+
+int Trainer::run() {
+    if (opt_.resume) loadCheckpoint();
+    else startFresh();
+    writeTextAtomic((fs::path(opt_.out_dir) / "curve.csv").string(), curveCsv(st_.curve));
+    while (st_.episodes < cfg_.episodes) {
+        iterate();
+        if (opt_.stop_after_episodes >= 0 && st_.episodes >= opt_.stop_after_episodes) break;
+    }
+    if (opt_.progress && isatty(2)) std::fprintf(stderr, "\n");
+    if (st_.episodes >= cfg_.episodes) {
+        const std::string err = valuefn::saveValue(
+            (fs::path(opt_.out_dir) / "model_final.rc2dv").string(), *v_, metadata());
+        if (!err.empty()) throw std::runtime_error(err);
+    }
+    return 0;
+}
+
+}  // namespace rc2d::learn

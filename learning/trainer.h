@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/start_sampler.h"
+#include "learning/train_config.h"
+#include "learning/train_episode.h"
+
+namespace rc2d::learn {
+
+/// One row of the learning curve (also a CSV line).
+struct CurvePoint {
+    int iteration = 0;
+    std::int64_t episodes = 0;
+    double wall_s = 0.0;          ///< cumulative training wall time, resumes included
+    double eval_mean = 0.0;       ///< held-out mean cycles (noise-free, greedy)
+    int eval_failures = 0;
+    double train_mean = 0.0;      ///< mean length of this iteration's training episodes
+    double fit_mse = 0.0;         ///< fvi: final fit error (cycles^2); td1: 0
+    double turn_cost_factor = 1.0;
+    std::size_t weak_pool = 0;
+    std::int64_t start_kinds[3] = {0, 0, 0};  ///< canonical / active / weak starts so far
+};
+
+/// Where a run stands: exactly what a checkpoint restores.
+struct TrainState {
+    int iteration = 0;
+    std::int64_t episodes = 0;
+    double wall_s = 0.0;
+    double turn_cost_factor = 1.0;
+    double best_eval = 1e9;
+    int best_iteration = -1;
+    std::vector<CurvePoint> curve;
+    std::int64_t start_kinds[3] = {0, 0, 0};
+};
+
+/// Options of one invocation (not part of the reproducible config).
+struct TrainRunOptions {
+    std::string out_dir;
+    bool resume = false;
+    /// Stop (after the checkpoint) once this many episodes are done, < 0 = no limit: used by
+    /// tests to stop a run midway exactly like a kill after a checkpoint.
+    std::int64_t stop_after_episodes = -1;
+    bool progress = true;  ///< progress bar on stderr
+};
+
+/// The training loop: episodes from the start sampler (parallel, deterministic), TD(1) or
+/// fitted value iteration updates, held-out evaluation, adaptive shaping, weak-region probing,
+/// and an atomic checkpoint after every iteration (value file + state buffer + state.json,
+/// the json written last so a kill at any moment leaves a consistent checkpoint).
+class Trainer {
+public:
+    Trainer(TrainConfig cfg, TrainRunOptions opt);
+    ~Trainer();
+    /// Runs to the end of the schedule (or the stop limit). Returns 0, or throws on I/O or
+    /// config errors (start-up style).
+    int run();
+    const TrainState& state() const { return st_; }
+    const valuefn::ValueFunction& value() const { return *v_; }
+
+private:
+    struct BufferEntry {
+        skills::SimState s;
+        double ret = 0.0;  ///< realised return when visited
+    };
+    void startFresh();
+    void loadCheckpoint();
+    void writeCheckpoint();
+    void iterate();
+    void updateTd1(const std::vector<TrainingEpisode>& eps);
+    double updateFvi(const std::vector<TrainingEpisode>& eps);
+    void evaluate(CurvePoint& p);
+    void probeWeak();
+    std::string metadata() const;
+    void progress(const CurvePoint& p, double eps_per_s) const;
+
+    TrainConfig cfg_;
+    TrainRunOptions opt_;
+    physics::Model model_, nf_;
+    std::unique_ptr<valuefn::ValueFunction> v_;
+    std::unique_ptr<StartSampler> sampler_;
+    std::vector<Situation> heldout_;
+    std::vector<BufferEntry> buffer_;
+    std::size_t buffer_next_ = 0;
+    TrainState st_;
+};
+
+/// Writes curve rows as CSV text (header included).
+std::string curveCsv(const std::vector<CurvePoint>& curve);
+
+}  // namespace rc2d::learn

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+#include "skills/intercept/learnt_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "learning/episode.h"
+#include "learning/valuefn/value_file.h"
+#include "skills/intercept/intercept_factory.h"
+
+namespace rc2d::skills {
+
+namespace ph = rc2d::physics;
+
+void buildLearntActions(const ph::Model& model, const ph::PlayerState& self,
+                        const LearntActionConfig& cfg, std::vector<LearntAction>& out) {
+    out.clear();
+    // Player::turn: achieved turn = moment / (1 + inertia_moment * |v|), moment clamped to
+    // [minmoment, maxmoment]. Ask for whole multiples of turn_step_deg of achieved turn.
+    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    const double damp = 1.0 + type.inertia_moment * self.vel.norm();
+    const double max_turn = model.server.maxmoment / damp;
+    const double step = std::max(0.5, cfg.turn_step_deg);
+    for (int side : {1, -1}) {
+        for (double t = step; t <= 180.0 + 1e-9; t += step) {
+            const bool last = t >= max_turn;
+            const double moment = last ? model.server.maxmoment : t * damp;
+            out.push_back({ph::Turn{side * moment}, cfg.turn_cost_factor, true});
+            if (last) break;
+        }
+    }
+    for (double p : cfg.dash_powers) out.push_back({ph::Dash{p, 0.0}, 1.0, false});
+    if (cfg.action_set == ActionSet::Modern)
+        for (double d : cfg.dash_dirs_deg) out.push_back({ph::Dash{100.0, d}, 1.0, false});
+    out.push_back({ph::NoCommand{}, 1.0, false});
+}
+
+std::array<double, 6> encodeSim(const SimState& s) {
+    return valuefn::normaliseInterceptState(valuefn::encodeInterceptState(
+        s.ball.pos, s.ball.vel, s.self.pos, s.self.vel, s.self.body_rad));
+}
+
+double successorValue(const ph::Model& model, const SimState& next, const valuefn::ValueFunction& v) {
+    if (next.kickable(model)) return 0.0;
+    const auto x = encodeSim(next);
+    return std::clamp(v.evaluate(x), 0.0, double(learn::kMaxEpisodeCycles));
+}
+
+double greedyLookahead(const ph::Model& noise_free, const SimState& s,
+                       const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
+                       std::vector<LearntAction>& actions, int* best_index) {
+    buildLearntActions(noise_free, s.self, cfg, actions);
+    ph::Rng rng(0);  // the model is noise-free: never drawn from
+    double best = std::numeric_limits<double>::infinity();
+    int arg = 0;
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+        SimState n = s;
+        n.advance(noise_free, actions[i].command, rng);
+        const double q = actions[i].cost + successorValue(noise_free, n, v);
+        if (q < best) {
+            best = q;
+            arg = static_cast<int>(i);
+        }
+    }
+    if (best_index) *best_index = arg;
+    return best;
+}
+
+std::string learntMetadata(const LearntActionConfig& cfg, const std::string& note) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "rc2d-learnt-intercept 1\n";
+    s << "action_set " << (cfg.action_set == ActionSet::Modern ? "modern" : "classic") << "\n";
+    s << "turn_step_deg " << cfg.turn_step_deg << "\n";
+    s << "dash_powers";
+    for (double p : cfg.dash_powers) s << " " << p;
+    s << "\ndash_dirs_deg";
+    for (double d : cfg.dash_dirs_deg) s << " " << d;
+    s << "\nturn_cost_factor " << cfg.turn_cost_factor << "\n";
+    std::string n = note;
+    std::replace(n.begin(), n.end(), '\n', ' ');
+    s << "note " << n << "\n";
+    return s.str();
+}
+
+valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text) {
+    using R = valuefn::Result<LearntActionConfig>;
+    std::istringstream in(text);
+    std::string line;
+    if (!std::getline(in, line) || line != "rc2d-learnt-intercept 1")
+        return R::error("metadata is not 'rc2d-learnt-intercept 1' (not a learnt intercept model?)");
+    LearntActionConfig c;
+    int lineno = 1;
+    while (std::getline(in, line)) {
+        ++lineno;
+        std::istringstream ls(line);
+        std::string key;
+        ls >> key;
+        if (key == "action_set") {
+            std::string v;
+            ls >> v;
+            if (v != "classic" && v != "modern") return R::error("metadata line " + std::to_string(lineno) + ": bad action_set");
+            c.action_set = v == "modern" ? ActionSet::Modern : ActionSet::Classic;
+        } else if (key == "turn_step_deg") {
+            ls >> c.turn_step_deg;
+        } else if (key == "dash_powers" || key == "dash_dirs_deg") {
+            auto& vec = key == "dash_powers" ? c.dash_powers : c.dash_dirs_deg;
+            vec.clear();
+            double v;
+            while (ls >> v) vec.push_back(v);
+            ls.clear();
+        } else if (key == "turn_cost_factor") {
+            ls >> c.turn_cost_factor;
+        } else if (key == "note" || key.empty()) {
+            continue;
+        } else {
+            return R::error("metadata line " + std::to_string(lineno) + ": unknown key " + key);
+        }
+        if (ls.fail()) return R::error("metadata line " + std::to_string(lineno) + ": bad value");
+    }
+    return R(c);
+}
+
+std::string defaultLearntModelPath() {
+    if (const char* env = std::getenv("RC2D_LEARNT_MODEL"); env && *env) return env;
+    const std::string rel = "models/learnt_intercept.rc2dv";
+    if (std::filesystem::exists(rel)) return rel;
+    // This file is skills/intercept/learnt_policy.cpp: three levels below the source tree.
+    const auto src = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+    return (src / rel).string();
+}
+
+LearntPolicy::LearntPolicy(std::shared_ptr<const valuefn::ValueFunction> v, LearntActionConfig cfg)
+    : v_(std::move(v)), cfg_(std::move(cfg)), run_cfg_(cfg_) {
+    scratch_.reserve(128);
+}
+
+valuefn::Result<std::unique_ptr<LearntPolicy>> LearntPolicy::fromFile(const std::string& path) {
+    using R = valuefn::Result<std::unique_ptr<LearntPolicy>>;
+    auto loaded = valuefn::loadValue(path);
+    if (!loaded) return R::error(loaded.message());
+    auto cfg = parseLearntMetadata(loaded.value().metadata);
+    if (!cfg) return R::error(path + ": " + cfg.message());
+    if (loaded.value().value->inputDim() != 6) return R::error(path + ": value function is not 6-D");
+    std::shared_ptr<const valuefn::ValueFunction> v(std::move(loaded.value().value));
+    return R(std::make_unique<LearntPolicy>(std::move(v), cfg.value()));
+}
+
+const ph::Model& LearntPolicy::noiseFree(const ph::Model& m) {
+    // The lookahead plans in the noise-free model (the expectation of the noisy one to first
+    // order); rebuild it only when the caller's model changes.
+    if (nf_source_ != &m || nf_.server.player_rand != 0.0 || nf_.types.size() != m.types.size()) {
+        nf_ = m.noiseFree();
+        nf_source_ = &m;
+    }
+    return nf_;
+}
+
+InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
+    const ph::Model& nf = noiseFree(*ctx.model);
+    run_cfg_.action_set = ctx.action_set;  // the caller decides classic or modern
+    int best = 0;
+    const double q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
+    InterceptDecision d;
+    d.command = scratch_[static_cast<std::size_t>(best)].command;
+    d.predicted_cycles = static_cast<int>(std::lround(q));
+    return d;
+}
+
+namespace {
+
+// `learnt[:model=FILE]`: the shipped model when no file is given. A model that does not load is
+// a start-up error (std::invalid_argument, like every other bad policy spec).
+const bool kRegistered = registerInterceptPolicy("learnt", [](const PolicyOptions& options) {
+    std::string model = defaultLearntModelPath();
+    for (const auto& [k, v] : options) {
+        if (k == "model") model = v;
+        else throw std::invalid_argument("learnt: unknown option '" + k + "'");
+    }
+    auto p = LearntPolicy::fromFile(model);
+    if (!p) throw std::invalid_argument("learnt: " + p.message());
+    return std::unique_ptr<InterceptPolicy>(std::move(p.value()));
+});
+
+}  // namespace
+
+}  // namespace rc2d::skills

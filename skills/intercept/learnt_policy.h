@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/valuefn/intercept_state.h"
+#include "learning/valuefn/result.h"
+#include "learning/valuefn/value_function.h"
+#include "skills/intercept/intercept_policy.h"
+#include "skills/intercept/sim.h"
+
+namespace rc2d::skills {
+
+/// The discretised action set of the learnt intercept.
+/// classic: body turns of turn_step_deg, 2*turn_step_deg, ... up to +-180 deg of *achieved*
+///   turn (the moment is scaled by 1 + inertia_moment*|v| so each action is a distinct
+///   heading; turns beyond the inertia limit collapse into one maximal turn), forward dashes at
+///   each of dash_powers, and doing nothing.
+/// modern: classic plus a full-power dash in each of dash_dirs_deg (relative to the body).
+struct LearntActionConfig {
+    ActionSet action_set = ActionSet::Classic;
+    double turn_step_deg = 5.0;
+    std::vector<double> dash_powers{100.0, 60.0, 30.0};
+    std::vector<double> dash_dirs_deg{45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0};
+    /// Shaping: a turn costs this many cycles in the lookahead (1 = the true cost).
+    double turn_cost_factor = 1.0;
+};
+
+/// One candidate action with its immediate cost in cycles.
+struct LearntAction {
+    physics::BodyCommand command;
+    double cost = 1.0;
+    bool is_turn = false;
+};
+
+/// The candidate actions in state `self` (turn limits depend on the current speed).
+void buildLearntActions(const physics::Model& model, const physics::PlayerState& self,
+                        const LearntActionConfig& cfg, std::vector<LearntAction>& out);
+
+/// The normalised 6-D state of a SimState (ranges as in valuefn::InterceptStateRanges).
+std::array<double, 6> encodeSim(const SimState& s);
+
+/// The value of a successor: 0 when the ball is kickable (episode over), else V clamped to
+/// [0, kMaxEpisodeCycles].
+double successorValue(const physics::Model& model, const SimState& next,
+                      const valuefn::ValueFunction& v);
+
+/// Greedy one-step lookahead: Q(a) = cost(a) + V(step(s, a)) through the noise-free model, the
+/// minimum over the actions. Returns min Q; best_index (optional) gets the argmin (first on
+/// ties, so the choice is deterministic). `actions` is scratch space (reused, no allocation
+/// once warm).
+double greedyLookahead(const physics::Model& noise_free, const SimState& s,
+                       const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
+                       std::vector<LearntAction>& actions, int* best_index = nullptr);
+
+/// Metadata line format stored beside a learnt model (valuefn file metadata).
+std::string learntMetadata(const LearntActionConfig& cfg, const std::string& note);
+/// Parses learntMetadata's text.
+valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text);
+
+/// The shipped model (models/learnt_intercept.rc2dv): $RC2D_LEARNT_MODEL if set, else the
+/// file below the current directory if it exists, else the one in the source tree.
+std::string defaultLearntModelPath();
+
+/// The `learnt` InterceptPolicy: greedy one-step lookahead through the physics model over a
+/// learnt value function V (expected cycles to interception).
+class LearntPolicy final : public InterceptPolicy {
+public:
+    LearntPolicy(std::shared_ptr<const valuefn::ValueFunction> v, LearntActionConfig cfg);
+    /// Loads a model file written by the trainer (value file + learnt metadata).
+    static valuefn::Result<std::unique_ptr<LearntPolicy>> fromFile(const std::string& path);
+
+    std::string name() const override { return "learnt"; }
+    InterceptDecision decide(const InterceptContext& ctx) override;
+
+    const LearntActionConfig& config() const { return cfg_; }
+    const valuefn::ValueFunction& value() const { return *v_; }
+
+private:
+    const physics::Model& noiseFree(const physics::Model& m);
+
+    std::shared_ptr<const valuefn::ValueFunction> v_;
+    LearntActionConfig cfg_;
+    LearntActionConfig run_cfg_;  ///< cfg_ with the context's action set (no per-call copy)
+    std::vector<LearntAction> scratch_;
+    physics::Model nf_;
+    const physics::Model* nf_source_ = nullptr;
+};
+
+}  // namespace rc2d::skills
