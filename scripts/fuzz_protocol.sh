@@ -16,7 +16,10 @@ if [[ ! -x "${build}/bin/fuzz_protocol" ]]; then
   cmake -S "${root}" -B "${build}" -DRC2D_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ \
         -DCMAKE_BUILD_TYPE=Release -DRC2D_BUILD_TESTS=OFF -DRC2D_BUILD_BENCHMARKS=OFF >/dev/null
 fi
-cmake --build "${build}" -j"${jobs}" --target fuzz_protocol >/dev/null
+if ! cmake --build "${build}" -j"${jobs}" --target fuzz_protocol >"${build}/fuzz-build.log" 2>&1; then
+  cat "${build}/fuzz-build.log" >&2
+  exit 2
+fi
 
 corpus="${build}/fuzz-corpus"
 artifacts="${build}/fuzz-artifacts"
