@@ -159,7 +159,7 @@ TEST(PhysicsDeterminism, SameSeedSameHashAfter10000NoisySteps) {
     EXPECT_EQ(a, b);
     EXPECT_NE(a, run(43, 10000));
     std::printf("hash(seed 42, 10000 steps) = 0x%016llx\n", static_cast<unsigned long long>(a));
-    EXPECT_EQ(a, 0xae564a2ec6d8d863ULL) << "pinned hash changed";
+    EXPECT_EQ(a, 0x153e6a763cccb467ULL) << "pinned hash changed";
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ void separatePair(Vec2 a, double size_a, Vec2 b, double size_b, Accum& acc_a, Ac
     Vec2 mid2a = a - mid;
     Vec2 mid2b = b - mid;
     const double half = (size_a + size_b) / 2.0 + kEps;
-    if (a == b || ((a - mid).norm() < kEps && (b - mid).norm() < kEps)) {
+    if (a == b || (detail::len(a - mid) < kEps && detail::len(b - mid) < kEps)) {
         const double ang_a = rng.uniform(-std::numbers::pi, std::numbers::pi);
         const double ang_b = detail::normAngle(ang_a + std::numbers::pi);
         mid2a = Vec2::polar(half, ang_a);
@@ -53,8 +53,8 @@ void separatePair(Vec2 a, double size_a, Vec2 b, double size_b, Accum& acc_a, Ac
     const double min_d = size_a + size_b;
     const double min_d2 = min_d * min_d;
     for (int count = 0; (pa - pb).squaredNorm() < min_d2 && count < 10; ++count) {
-        mid2a = detail::withLength(mid2a, mid2a.norm() * 1.0001);
-        mid2b = detail::withLength(mid2b, mid2b.norm() * 1.0001);
+        mid2a = detail::withLength(mid2a, detail::len(mid2a) * 1.0001);
+        mid2b = detail::withLength(mid2b, detail::len(mid2b) * 1.0001);
         pa = mid + mid2a;
         pb = mid + mid2b;
     }

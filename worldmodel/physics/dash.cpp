@@ -73,9 +73,11 @@ DashEffect dashEffect(const Model& model, const PlayerState& p, const LegDash& l
     // so with too little stamina the right leg gets more than its share (fact sheet Q3).
     need_l = total * need_l / (need_l + need_r);
     need_r = total * need_r / (need_l + need_r);
+    // A normal (dash P D) fills both legs alike; when the shares are also bit-identical the
+    // two accelerations are too, so one evaluation and omega = 0 give the same doubles.
+    const bool same = l.power == r.power && l.dir_deg == r.dir_deg && need_l == need_r;
     const Vec2 acc_l = legAccel(model, p, l, need_l);
-    const Vec2 acc_r = legAccel(model, p, r, need_r);
-    const Vec2 unit = Vec2::polar(1.0, p.body_rad);
+    const Vec2 acc_r = same ? acc_l : legAccel(model, p, r, need_r);
     const Vec2 vel_l = p.vel + acc_l;
     const Vec2 vel_r = p.vel + acc_r;
     const Vec2 mean = (vel_r + vel_l) / 2.0;
@@ -83,7 +85,10 @@ DashEffect dashEffect(const Model& model, const PlayerState& p, const LegDash& l
     // Only the left leg is tested for the rotation (the source checks it twice).
     if (left.active) {
         e.rotates = true;
-        e.omega_rad = (unit.dot(vel_l) - unit.dot(vel_r)) / (type.player_size * 2.0);
+        if (!same) {
+            const Vec2 unit = Vec2::polar(1.0, p.body_rad);
+            e.omega_rad = (unit.dot(vel_l) - unit.dot(vel_r)) / (type.player_size * 2.0);
+        }
     }
     e.stamina_cost = total;
     return e;

@@ -20,6 +20,9 @@ inline double normAngle(double a) {
     return a;
 }
 
+/// PVector::r(): sqrt(x^2 + y^2), not std::hypot, so lengths round as in the server.
+inline double len(Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
+
 /// PVector::th(): atan2, 0 for the zero vector.
 inline double heading(Vec2 v) { return (v.x == 0.0 && v.y == 0.0) ? 0.0 : std::atan2(v.y, v.x); }
 

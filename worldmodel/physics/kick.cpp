@@ -30,7 +30,7 @@ KickGeometry kickGeometry(const Model& model, const BallState& ball, const Playe
     KickGeometry g;
     g.dir_diff = std::fabs(detail::normAngle(detail::heading(rpos) - p.body_rad));
     const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
-    g.dist_ball = rpos.norm() - type.player_size - model.server.ball_size;
+    g.dist_ball = detail::len(rpos) - type.player_size - model.server.ball_size;
     return g;
 }
 
@@ -71,7 +71,7 @@ void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, c
     Vec2 accel = Vec2::polar(power * powerRate(model, p, g), dir + p.body_rad);
     // Kick noise (akiyama 2008): radius kick_rand * power/maxpower * (pos_rate + speed_rate).
     const double pos_rate = 0.5 + 0.25 * (g.dir_diff / std::numbers::pi + g.dist_ball / type.kickable_margin);
-    const double speed_rate = 0.5 + 0.5 * (ball.vel.norm() / (sp.ball_speed_max * sp.ball_decay));
+    const double speed_rate = 0.5 + 0.5 * (detail::len(ball.vel) / (sp.ball_speed_max * sp.ball_decay));
     const double max_rand = kickRand(model, p) * (power / sp.maxpower) * (pos_rate + speed_rate);
     accel += polarNoise(max_rand, rng);
     // Stadium::kickTaken: a kick frees a held ball and adds to the accumulator.

@@ -34,7 +34,7 @@ bool between(Vec2 p, Vec2 a, Vec2 b) {
 // using the classic line/circle discriminant; tangents and "leaving from the rim" do not count.
 bool intersectCentred(Vec2 begin, Vec2 end, double radius, Vec2& hit) {
     if (begin == end) return false;
-    if ((begin - end).norm() < begin.norm() - radius) return false;  // cannot reach the circle
+    if (detail::len(begin - end) < detail::len(begin) - radius) return false;  // cannot reach the circle
     const double dx = end.x - begin.x;
     const double dy = end.y - begin.y;
     const double dr2 = dx * dx + dy * dy;
@@ -56,7 +56,7 @@ bool intersectCentred(Vec2 begin, Vec2 end, double radius, Vec2& hit) {
         second = first;
     } else if (!second_in) {
         hit = first;
-    } else if ((begin - first).norm() < (begin - second).norm()) {
+    } else if (detail::len(begin - first) < detail::len(begin - second)) {
         hit = first;
     } else {
         hit = second;
@@ -68,7 +68,7 @@ bool intersectCentred(Vec2 begin, Vec2 end, double radius, Vec2& hit) {
 
 bool intersect(Vec2 begin, Vec2 end, const Circle& circle, Vec2& hit) {
     if (begin == end) return false;
-    if ((begin - end).norm() < (begin - circle.c).norm() - circle.r) return false;
+    if (detail::len(begin - end) < detail::len(begin - circle.c) - circle.r) return false;
     if (!intersectCentred(begin - circle.c, end - circle.c, circle.r, hit)) return false;
     hit += circle.c;
     return true;
@@ -83,7 +83,7 @@ bool postHandling(const Model& model, Vec2& pos, Vec2& vel, double size, Rng& rn
     Circle post = nearestPost(model, pos, size);
     // Started inside a post (moved or pushed there): push out radially, reverse the normal
     // velocity component.
-    while ((pos - post.c).norm() < post.r) {
+    while (detail::len(pos - post.c) < post.r) {
         Vec2 diff = pos - post.c;
         if (diff == Vec2{}) {
             diff = Vec2::polar(post.r, rng.uniform(-std::numbers::pi, std::numbers::pi));
@@ -91,8 +91,8 @@ bool postHandling(const Model& model, Vec2& pos, Vec2& vel, double size, Rng& rn
             diff = withLength(diff, post.r);
         }
         pos = post.c + diff;
-        while ((pos - post.c).norm() < post.r) {
-            diff = withLength(diff, diff.norm() * 1.01);
+        while (detail::len(pos - post.c) < post.r) {
+            diff = withLength(diff, detail::len(diff) * 1.01);
             pos = post.c + diff;
         }
         if (vel.x != 0.0 || vel.y != 0.0) vel = reflectAlong(vel, heading(post.c - pos));
@@ -119,7 +119,7 @@ bool postHandling(const Model& model, Vec2& pos, Vec2& vel, double size, Rng& rn
         new_pos = pos + rem;
         post = nearestPost(model, pos, size);
         second_post = nearestPost(model, new_pos, size);
-        vel = Vec2::polar(vel.norm(), heading(rem));  // elastic: keep the speed
+        vel = Vec2::polar(detail::len(vel), heading(rem));  // elastic: keep the speed
         second = false;
         touched = true;
     }
@@ -139,15 +139,15 @@ bool farFromPosts(Vec2 pos, Vec2 vel, double size) {
 bool incObject(const Model& model, Vec2& pos, Vec2& vel, Vec2& accel, double max_a, double max_s,
                double rand, double weight, double size, double decay, Rng& rng) {
     if (accel.x != 0.0 || accel.y != 0.0) {
-        const double a = accel.norm();
+        const double a = detail::len(accel);
         if (a > max_a) accel *= max_a / a;
         vel += accel;
-        const double s = vel.norm();
+        const double s = detail::len(vel);
         if (s > max_s) vel *= max_s / s;
     }
-    if (rand != 0.0) vel += polarNoise(rand * vel.norm(), rng);
+    if (rand != 0.0) vel += polarNoise(rand * detail::len(vel), rng);
     if (model.wind_rand >= kEps) {
-        const double speed = vel.norm();
+        const double speed = detail::len(vel);
         const double wr = model.wind_rand;
         const double div = weight * kWindWeight;
         const double wx = speed * (model.wind.x + rng.uniform(-wr, wr)) / div;

@@ -67,7 +67,7 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
     eff *= 1.0 - 0.5 * (std::fabs(heading(rel)) / std::numbers::pi);
     Vec2 accel = Vec2::polar(eff, angle + p.body_rad);
     const double pos_rate = 0.5 + 0.5 * (1.0 - fail);
-    const double speed_rate = 0.5 + 0.5 * (ball.vel.norm() / (sp.ball_speed_max * sp.ball_decay));
+    const double speed_rate = 0.5 + 0.5 * (detail::len(ball.vel) / (sp.ball_speed_max * sp.ball_decay));
     const double max_rand = kickRand(model, p) * sp.tackle_rand_factor * 1.0 * (pos_rate + speed_rate);
     accel += polarNoise(max_rand, rng);
     ball.holder = -1;
@@ -100,7 +100,7 @@ void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> play
     if (success) {
         // The goalie steps along the line to the ball until they touch and faces it.
         Vec2 to_ball = ball.pos - p.pos;
-        const double mag = to_ball.norm() - sp.ball_size - typeOf(model, p).player_size;
+        const double mag = detail::len(to_ball) - sp.ball_size - typeOf(model, p).player_size;
         to_ball = withLength(to_ball, mag);
         p.pos += to_ball;
         p.pending_body_rad = heading(to_ball);
