@@ -60,6 +60,7 @@ void storedLegs(const Model& model, const PlayerState& p, const BodyCommand& bod
 StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> players,
                 std::span<const PlayerCommands> commands, Rng& rng, StepInput input) {
     assert(commands.size() == players.size());
+    assert(!model.types.empty() && "build the Model with withDefaultType/withTypes");
     StepEvents ev;
     StepMode mode = input.mode;
     const std::size_t n = players.size();

@@ -10,7 +10,11 @@
 
 namespace rc2d::physics {
 
-/// The play-mode facts the step needs. The full referee is not modelled here.
+/// The play-mode facts the step needs. The full referee is not modelled here. Server modes:
+/// play_on -> PlayOn; before_kick_off -> BeforeKickOff; kick_off_*, kick_in_*, free_kick_*,
+/// corner_kick_*, goal_kick_*, indirect_free_kick_*, drop_ball, goalie_catch_ball_* -> SetPlay;
+/// after_goal_*, offside_*, illegal_defense_*, foul_*, back_pass_*, free_kick_fault_*,
+/// catch_fault_* -> Stopped (time_over: do not step).
 enum class StepMode {
     PlayOn,      ///< motion, collisions move the ball, kicks allowed
     BeforeKickOff,  ///< nothing moves, velocities zeroed, kicks fail
@@ -42,8 +46,9 @@ struct StepEvents {
 /// receipt (kick/tackle/catch act on the current state, turn/turn_neck set pending angles,
 /// dash is stored), then Stadium::step(): dash effects, per-object motion (MPObject::_inc),
 /// goal posts, collisions, the field clamp, stamina update. commands.size() must equal
-/// players.size(). Pure: all randomness comes from rng. No heap allocation for up to 63
-/// players.
+/// players.size(); players may be empty (the ball alone, e.g. for ball-path prediction).
+/// Pure: all randomness comes from rng; a Model::noiseFree() step draws nothing. No heap
+/// allocation for up to 63 players.
 StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> players,
                 std::span<const PlayerCommands> commands, Rng& rng, StepInput input = {});
 
