@@ -106,7 +106,8 @@ bool num(TextCursor& c, double& out, const char* what) {
     if (!isLexNumber(w)) return c.fail(at, std::string("expected a number (") + what + ")");
     // Values the lexer accepts but that overflow (1e400) are refused here: rc2d never sends
     // a non-finite value (the server would take it as +-inf).
-    if (!detail::parseDouble(w, out)) return c.fail(at, std::string("number out of range (") + what + ")");
+    if (!detail::parseDouble(w, out))
+        return c.fail(at, std::string("number out of range (") + what + ")");
     return true;
 }
 
@@ -371,6 +372,11 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
                                    : "unknown command '" + std::string(head) + "'");
 }
 
+/// The recorded error; a generic one at the cursor if a parser returned false without one.
+ParseError errorOf(const TextCursor& c) {
+    return c.error() ? *c.error() : ParseError{c.pos(), "malformed command"};
+}
+
 }  // namespace
 
 std::string formatNumber(double value) {
@@ -541,12 +547,11 @@ ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGr
     std::vector<Command> out;
     c.skipSpace();
     if (c.atEnd()) {
-        c.fail(0, "empty command text");
-        return *c.error();
+        return ParseError{0, "empty command text"};
     }
     while (!c.atEnd()) {
         Command cmd;
-        if (!parseOne(c, cmd, grammar)) return *c.error();
+        if (!parseOne(c, cmd, grammar)) return errorOf(c);
         out.push_back(std::move(cmd));
         c.skipSpace();
     }
@@ -556,7 +561,7 @@ ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGr
 ParseResult<Command> parseCommand(std::string_view text, CommandGrammar grammar) {
     detail::TextCursor c(detail::trimMessage(text));
     Command cmd;
-    if (!parseOne(c, cmd, grammar) || !c.expectEnd()) return *c.error();
+    if (!parseOne(c, cmd, grammar) || !c.expectEnd()) return errorOf(c);
     return cmd;
 }
 

@@ -320,7 +320,8 @@ struct Fullstate {
     std::string play_mode_name;
     ViewQuality view_quality = ViewQuality::High;
     ViewWidth view_width = ViewWidth::Normal;
-    std::vector<int> counts;  ///< kick dash turn catch move turn_neck change_view say [change_focus]
+    /// kick dash turn catch move turn_neck change_view say [change_focus]
+    std::vector<int> counts;
     SenseBody::Arm arm;
     int score_left = 0, score_right = 0;
     double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;

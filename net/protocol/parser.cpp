@@ -219,7 +219,8 @@ bool parseBody(TextCursor& c, std::string_view head, ServerMessage& out) {
         if (!restOfMessage(c, m.what)) return false;
         return !m.what.empty() || c.fail(c.pos() - 1, "expected the warning text");
     }
-    if (head == "change_player_type") return parseChangePlayerType(c, out.emplace<ChangePlayerType>());
+    if (head == "change_player_type")
+        return parseChangePlayerType(c, out.emplace<ChangePlayerType>());
     if (head == "score") {
         auto& m = out.emplace<Score>();
         return c.integer(m.time, "time") && c.integer(m.our, "our score") &&
@@ -234,18 +235,25 @@ bool parseBody(TextCursor& c, std::string_view head, ServerMessage& out) {
 
 }  // namespace detail
 
+namespace {
+/// The recorded error; a generic one at the cursor if a parser returned false without one.
+ParseError errorOf(const detail::TextCursor& c) {
+    return c.error() ? *c.error() : ParseError{c.pos(), "malformed message"};
+}
+}  // namespace
+
 ParseResult<ServerMessage> parseServerMessage(std::string_view text) {
     detail::TextCursor c(detail::trimMessage(text));
     ServerMessage out;
-    if (!c.expect('(')) return *c.error();
+    if (!c.expect('(')) return errorOf(c);
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
     if (head.empty()) {
         c.fail(at, "expected a message head");
-        return *c.error();
+        return errorOf(c);
     }
-    if (!detail::parseBody(c, head, out) || !c.expectEnd()) return *c.error();
+    if (!detail::parseBody(c, head, out) || !c.expectEnd()) return errorOf(c);
     return out;
 }
 
@@ -257,7 +265,7 @@ std::optional<ParseError> parseSeeInto(std::string_view text, See& out) {
     out.ball.reset();
     if (c.expect('(') && c.expectKeyword("see") && detail::parseSeeBody(c, out) && c.expectEnd())
         return std::nullopt;
-    return c.error();
+    return errorOf(c);
 }
 
 std::optional<ParseError> parseSenseBodyInto(std::string_view text, SenseBody& out) {
@@ -266,7 +274,7 @@ std::optional<ParseError> parseSenseBodyInto(std::string_view text, SenseBody& o
     if (c.expect('(') && c.expectKeyword("sense_body") && detail::parseSenseBodyBody(c, out) &&
         c.expectEnd())
         return std::nullopt;
-    return c.error();
+    return errorOf(c);
 }
 
 }  // namespace rc2d::net

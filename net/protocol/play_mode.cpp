@@ -86,7 +86,8 @@ RefereeMessage parseRefereeMessage(std::string_view text) {
     if (withSide("goalie_catch_ball_")) {
         // Announced when the goalie catches; the mode itself becomes free_kick_l/r.
         r.kind = Kind::GoalieCatch;
-        r.play_mode = r.side == Side::Left ? PlayMode::GoalieCatchBallL : PlayMode::GoalieCatchBallR;
+        r.play_mode =
+            r.side == Side::Left ? PlayMode::GoalieCatchBallL : PlayMode::GoalieCatchBallR;
         return r;
     }
     // goal_l_N / goal_r_N: the after-goal mode, announced with the scorer's new score.
