@@ -57,8 +57,7 @@ bool parseInit(TextCursor& c, InitReply& m, bool reconnect) {
 }
 
 bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
-    const std::size_t at = c.tokenPos();
-    std::string_view w = c.peekWord();
+    const std::string_view w = c.peekWord();
     if (auto s = sideWord(w)) {  // (change_player_type l|r UNUM goalie)
         c.word();
         m.side = s;
@@ -73,7 +72,6 @@ bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
         if (!c.integer(t, "player type")) return false;
         m.type = t;
     }
-    (void)at;
     return c.expect(')');
 }
 
@@ -158,7 +156,6 @@ bool parseHear(TextCursor& c, Hear& m) {
 
 bool parseParamsMessage(TextCursor& c, std::string_view head, ServerMessage& out) {
     params::ParamParseReport r;
-    std::vector<std::pair<std::string, std::string>> unknown;
     auto take = [&](auto& msg) {
         msg.key_count = r.key_count;
         for (auto& u : r.unknown) msg.unknown.emplace_back(std::move(u.name), std::move(u.value));
