@@ -4,6 +4,7 @@
 # goalie, then 2..11 in order (the server gives uniform numbers in connection order).
 # Usage: scripts/start_team.sh [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-- extra rc2d play flags]
 # Runs build/bin/rc2d or $RC2D_BIN. Waits for all players; Ctrl-C stops them (each sends bye).
+# RC2D_RECORD_DIR=DIR makes every player record its datagrams to DIR/TEAM-N.rec.
 set -euo pipefail
 HOST=127.0.0.1
 PORT=6000
@@ -32,6 +33,7 @@ for n in $(seq 1 11); do
   FLAGS=(-h "$HOST" -p "$PORT" -t "$TEAM" -n "$n")
   [ "$n" -eq 1 ] && FLAGS+=(-g)
   [ -n "$LOGDIR" ] && FLAGS+=(--log-file "$LOGDIR/$TEAM-$n.log")
+  [ -n "${RC2D_RECORD_DIR:-}" ] && FLAGS+=(--record "$RC2D_RECORD_DIR/$TEAM-$n.rec")
   "$BIN" play "${FLAGS[@]}" "$@" &
   PIDS+=($!)
   sleep 0.1  # keep the connection order, so uniform number = formation number

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// `rc2d wm-accuracy REC...`: replays `rc2d play --record` files through the world model and
+// prints the error distribution against the server's fullstate, per view width.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "agent/subcommand.h"
+#include "worldmodel/accuracy_replay.h"
+
+namespace {
+
+struct Args {
+    std::vector<std::string> files;
+    bool json = false;
+    double ball_max_dist = 1e9;
+    std::string csv;
+};
+
+/// Nearest-rank percentile of an unsorted sample (p in [0, 1]).
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+const char* viewName(rc2d::net::ViewWidth w) {
+    switch (w) {
+        case rc2d::net::ViewWidth::Narrow: return "narrow";
+        case rc2d::net::ViewWidth::Normal: return "normal";
+        case rc2d::net::ViewWidth::Wide: return "wide";
+    }
+    return "?";
+}
+
+std::function<int()> setup(CLI::App& app) {
+    auto a = std::make_shared<Args>();
+    app.add_option("recordings", a->files, "files written by rc2d play --record")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_flag("--json", a->json, "print JSON instead of a table");
+    app.add_option("--ball-max-dist", a->ball_max_dist,
+                   "ball errors only for cycles with the ball nearer than this (m)");
+    app.add_option("--csv", a->csv, "also write every sample to this CSV file");
+    return [a] {
+        using rc2d::wm::AccuracySample;
+        std::map<std::string, std::vector<AccuracySample>> by_view;
+        int bad = 0;
+        std::ofstream csv;
+        if (!a->csv.empty()) {
+            csv.open(a->csv);
+            csv << "file,time,view,saw,self_pos_err,self_vel_err,body_err_deg,ball_known,ball_dist,"
+                   "ball_seen_ago,ball_pos_err,ball_vel_err\n";
+        }
+        for (const auto& f : a->files) {
+            std::ifstream in(f);
+            const auto r = rc2d::wm::replayAccuracy(in);
+            if (csv.is_open())
+                for (const auto& s : r.samples)
+                    csv << f << ',' << s.time << ',' << viewName(s.view) << ',' << s.saw_this_cycle
+                        << ',' << s.self_pos_err << ',' << s.self_vel_err << ',' << s.body_err_deg
+                        << ',' << s.ball_known << ',' << s.ball_dist << ',' << s.ball_seen_ago << ','
+                        << s.ball_pos_err << ',' << s.ball_vel_err << '\n';
+            bad += r.bad_lines;
+            if (r.bad_lines > 0) std::cerr << f << ": first bad line: " << r.first_bad.substr(0, 200) << "\n";
+            for (const auto& s : r.samples) by_view[viewName(s.view)].push_back(s);
+        }
+        nlohmann::json out = nlohmann::json::object();
+        for (const auto& [view, samples] : by_view) {
+            std::vector<double> pos, body, vel, bpos, bvel, bpos_seen;
+            for (const auto& s : samples) {
+                pos.push_back(s.self_pos_err);
+                body.push_back(s.body_err_deg);
+                vel.push_back(s.self_vel_err);
+                if (s.ball_known && s.ball_dist < a->ball_max_dist) {
+                    bpos.push_back(s.ball_pos_err);
+                    bvel.push_back(s.ball_vel_err);
+                    if (s.ball_seen_ago == 0) bpos_seen.push_back(s.ball_pos_err);
+                }
+            }
+            auto stat = [](const std::vector<double>& v) {
+                return nlohmann::json{{"n", v.size()}, {"median", percentile(v, 0.5)},
+                                      {"p95", percentile(v, 0.95)}};
+            };
+            out[view] = {{"self_pos_m", stat(pos)},       {"body_dir_deg", stat(body)},
+                         {"self_vel_mpc", stat(vel)},     {"ball_pos_m", stat(bpos)},
+                         {"ball_vel_mpc", stat(bvel)},    {"ball_pos_seen_now_m", stat(bpos_seen)}};
+        }
+        if (a->json) {
+            std::cout << out.dump(2) << "\n";
+        } else {
+            fmt::print("{:<8} {:<20} {:>7} {:>9} {:>9}\n", "view", "quantity", "n", "median", "p95");
+            for (const auto& [view, q] : out.items())
+                for (const auto& [name, s] : q.items())
+                    fmt::print("{:<8} {:<20} {:>7} {:>9.4f} {:>9.4f}\n", view, name,
+                               s["n"].get<std::size_t>(), s["median"].get<double>(),
+                               s["p95"].get<double>());
+        }
+        if (bad > 0) std::cerr << "wm-accuracy: " << bad << " lines did not parse\n";
+        return 0;
+    };
+}
+
+const bool kRegistered = rc2d::agent::registerSubcommand(
+    {"wm-accuracy", "Replay rc2d play --record files and report world-model errors vs fullstate",
+     setup});
+
+}  // namespace

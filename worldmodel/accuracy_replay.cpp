@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: MIT
+#include "worldmodel/accuracy_replay.h"
+
+#include <cmath>
+#include <optional>
+
+#include "net/protocol/commands.h"
+#include "net/protocol/parser.h"
+#include "worldmodel/world_model.h"
+
+namespace rc2d::wm {
+
+std::vector<std::string> splitCommands(std::string_view s) {
+    std::vector<std::string> out;
+    int depth = 0;
+    bool quoted = false;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const char c = s[i];
+        if (c == '"') quoted = !quoted;
+        if (quoted) continue;
+        if (c == '(') {
+            if (depth == 0) start = i;
+            ++depth;
+        } else if (c == ')' && depth > 0) {
+            --depth;
+            if (depth == 0) out.emplace_back(s.substr(start, i - start + 1));
+        }
+    }
+    return out;
+}
+
+namespace {
+
+bool skippedMode(net::PlayMode m) {
+    return m == net::PlayMode::BeforeKickOff || m == net::PlayMode::AfterGoalL ||
+           m == net::PlayMode::AfterGoalR || m == net::PlayMode::TimeOver ||
+           m == net::PlayMode::Unknown;
+}
+
+}  // namespace
+
+AccuracyReplay replayAccuracy(std::istream& in) {
+    AccuracyReplay result;
+    WorldModel wm;
+    std::string team;
+    bool goalie = false;
+    std::optional<net::Fullstate> truth;
+    bool pending_sample = false;
+    physics::PlayerCommands cycle_cmds;
+
+    auto takeSample = [&] {
+        pending_sample = false;
+        if (!truth || truth->time != wm.time() || wm.time() == 0) return;
+        if (skippedMode(truth->play_mode) || skippedMode(wm.playMode())) return;
+        const net::FullstatePlayer* me = nullptr;
+        for (const auto& p : truth->players)
+            if (p.side == wm.side() && p.unum == wm.unum()) me = &p;
+        if (!me || !wm.self().localized) return;
+        // fullstate is in the world frame: turn it into the own frame.
+        const Vec2 tpos = wm.toWorld({me->x, me->y});
+        const Vec2 tvel = wm.toWorld({me->vx, me->vy});
+        const double tbody = wm.toWorldRad(geom::degToRad(me->body_deg));
+        const Vec2 bpos = wm.toWorld({truth->ball_x, truth->ball_y});
+        const Vec2 bvel = wm.toWorld({truth->ball_vx, truth->ball_vy});
+        AccuracySample s;
+        s.time = wm.time();
+        s.view = wm.self().view_width;
+        s.saw_this_cycle = wm.seeThisCycle();
+        s.self_pos_err = (wm.self().pos - tpos).norm();
+        s.self_vel_err = (wm.self().vel - tvel).norm();
+        s.body_err_deg =
+            std::abs(geom::radToDeg(geom::normalizeRad(wm.self().body_rad - tbody)));
+        s.ball_known = wm.ball().known;
+        s.ball_dist = (bpos - tpos).norm();
+        s.ball_seen_ago = wm.ball().cycles_since_seen;
+        if (s.ball_known) {
+            s.ball_pos_err = (wm.ball().pos - bpos).norm();
+            s.ball_vel_err = (wm.ball().vel - bvel).norm();
+        }
+        result.samples.push_back(s);
+    };
+
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.size() < 2 || (line[0] != 'R' && line[0] != 'S') || line[1] != ' ') continue;
+        const std::string_view text = std::string_view(line).substr(2);
+        if (line[0] == 'S') {
+            if (pending_sample) takeSample();
+            bool acted = false;
+            if (text.rfind("(init ", 0) == 0) {
+                // (init TEAM (version V) [(goalie)]): not in the player command grammar.
+                const auto end = text.find_first_of(" ()", 6);
+                team = std::string(text.substr(6, end == std::string_view::npos ? end : end - 6));
+                goalie = text.find("(goalie)") != std::string_view::npos;
+                continue;
+            }
+            for (const auto& c : splitCommands(text)) {
+                auto cmd = net::parseCommand(c);
+                if (!cmd) {
+                    if (result.bad_lines++ == 0) result.first_bad = c + ": " + cmd.error().describe();
+                    continue;
+                }
+                std::visit(
+                    [&](const auto& v) {
+                        using T = std::decay_t<decltype(v)>;
+                        if constexpr (std::is_same_v<T, net::Init>) {
+                            team = v.team;
+                            goalie = v.goalie;
+                        } else if constexpr (std::is_same_v<T, net::ChangeView>) {
+                            acted = true;
+                        } else if constexpr (std::is_same_v<T, net::TurnNeck>) {
+                            acted = true;
+                            cycle_cmds.turn_neck_deg = v.moment_deg;
+                        } else if constexpr (std::is_same_v<T, physics::Dash> ||
+                                             std::is_same_v<T, physics::BipedalDash> ||
+                                             std::is_same_v<T, physics::Turn> ||
+                                             std::is_same_v<T, physics::Kick> ||
+                                             std::is_same_v<T, physics::Tackle> ||
+                                             std::is_same_v<T, physics::Catch> ||
+                                             std::is_same_v<T, physics::Move>) {
+                            acted = true;
+                            cycle_cmds.body = v;
+                        }
+                    },
+                    *cmd);
+            }
+            // The player sends one datagram per decision, so each S line with commands is one
+            // cycle's set; (done), (bye) and (init) lines are not decisions.
+            if (acted) wm.onCommandsSent(cycle_cmds);
+            cycle_cmds = {};
+            continue;
+        }
+        auto msg = net::parseServerMessage(text);
+        if (!msg) {
+            if (result.bad_lines++ == 0) result.first_bad = line + ": " + msg.error().describe();
+            continue;
+        }
+        std::visit(
+            [&](auto& m) {
+                using T = std::decay_t<decltype(m)>;
+                if constexpr (std::is_same_v<T, net::InitReply>) {
+                    wm.onInit(m, team, goalie);
+                } else if constexpr (std::is_same_v<T, net::ServerParamMsg>) {
+                    wm.onServerParam(m.params);
+                } else if constexpr (std::is_same_v<T, net::PlayerTypeMsg>) {
+                    wm.onPlayerType(m.type);
+                } else if constexpr (std::is_same_v<T, net::ChangePlayerType>) {
+                    wm.onChangePlayerType(m);
+                } else if constexpr (std::is_same_v<T, net::SenseBody>) {
+                    if (pending_sample) takeSample();
+                    wm.onSenseBody(m);
+                    pending_sample = true;
+                } else if constexpr (std::is_same_v<T, net::See>) {
+                    wm.onSee(m);
+                } else if constexpr (std::is_same_v<T, net::Hear>) {
+                    wm.onHear(m);
+                } else if constexpr (std::is_same_v<T, net::Fullstate>) {
+                    ++result.fullstates;
+                    truth = m;
+                }
+            },
+            *msg);
+    }
+    return result;
+}
+
+}  // namespace rc2d::wm
