@@ -234,6 +234,7 @@ struct See {
 
 enum class HearSender : std::uint8_t {
     Referee, Self, Teammate, Opponent, OnlineCoachLeft, OnlineCoachRight, Coach,
+    Player,  ///< pre-v8 (hear T DIR "MSG"): a player of either team
 };
 
 /// A referee message split into its parts (referee.cpp / stadium.cpp names).

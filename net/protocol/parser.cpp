@@ -146,7 +146,7 @@ bool parseHear(TextCursor& c, Hear& m) {
         return message(false);
     }
     if (who.empty() && c.peek() == '"') {  // pre-v8 form (hear T DIR "MSG")
-        m.sender = HearSender::Opponent;
+        m.sender = HearSender::Player;
         return message(false);
     }
     return c.fail(at2, "expected 'our' or 'opp' after the direction");

@@ -92,6 +92,14 @@ TEST(Malformed, PlayerFormsFromTheSerializer) {
     ASSERT_TRUE(l.ok()) << l.error().describe();
     EXPECT_EQ(std::get<See>(*l).landmarks[0].name, "f c t");
     EXPECT_EQ(std::get<See>(*l).landmarks[1].name, "g r");
+    const auto p = parseServerMessage("(see 1 ((player Opp 3) 1 2) ((player \"Our\" 1 goalie) 3 4))");
+    ASSERT_TRUE(p.ok()) << p.error().describe();
+    EXPECT_EQ(std::get<See>(*p).players[0].team, "Opp");
+    EXPECT_EQ(std::get<See>(*p).players[0].unum, 3);
+    EXPECT_TRUE(std::get<See>(*p).players[1].goalie);
+    const auto h = parseServerMessage("(hear 3 -20 \"hello\")");
+    ASSERT_TRUE(h.ok());
+    EXPECT_EQ(std::get<Hear>(*h).sender, HearSender::Player);
 }
 
 TEST(Malformed, EveryPrefixAndRandomByteFlipsOfRealLinesNeverCrash) {
