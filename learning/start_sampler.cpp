@@ -25,13 +25,14 @@ bool ballStaysOnPitch(const Situation& s, const ph::Model& m) {
 
 }  // namespace
 
-Situation drawCanonicalSituation(ph::Rng& rng, const ph::Model& model, std::int64_t id) {
+Situation drawCanonicalSituation(ph::Rng& rng, const ph::Model& model, std::int64_t id,
+                                 double dist_min, double dist_max) {
     for (;;) {
         Situation s;
         s.id = id;
         s.player_body_dir = rng.uniform(-180.0, 180.0);
         const Vec2 pv = Vec2::polar(rng.uniform(0.0, 0.6), rng.uniform(-geom::kPi, geom::kPi));
-        const Vec2 bp = Vec2::polar(rng.uniform(3.0, 20.0), rng.uniform(-geom::kPi, geom::kPi));
+        const Vec2 bp = Vec2::polar(rng.uniform(dist_min, dist_max), rng.uniform(-geom::kPi, geom::kPi));
         const Vec2 bv = Vec2::polar(rng.uniform(0.0, 3.0), rng.uniform(-geom::kPi, geom::kPi));
         s.player_vx = pv.x;
         s.player_vy = pv.y;

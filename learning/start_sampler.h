@@ -12,7 +12,9 @@ namespace rc2d::learn {
 /// A draw from the canonical start distribution (docs/intercept-benchmark.md): player at the
 /// origin, body uniform, speed U[0,0.6]; ball at U[3,20] m in a uniform direction, speed
 /// U[0,3]; redrawn while the noise-free ball leaves the pitch within 60 cycles.
-Situation drawCanonicalSituation(physics::Rng& rng, const physics::Model& model, std::int64_t id);
+/// dist_min/dist_max override the ball distance range (broad state sampling for fitted VI).
+Situation drawCanonicalSituation(physics::Rng& rng, const physics::Model& model, std::int64_t id,
+                                 double dist_min = 3.0, double dist_max = 20.0);
 
 /// The paper's difficulty measure A: the area |v_ball x v_player| of the parallelogram spanned
 /// by ball and player velocity at the interception the MB policy predicts (its noise-free

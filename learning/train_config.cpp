@@ -79,6 +79,10 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     get(t, "algorithm", "epsilon", c.epsilon, origin);
     get(t, "algorithm", "fit_epochs", c.fit_epochs, origin);
     get(t, "algorithm", "buffer_states", c.buffer_states, origin);
+    get(t, "algorithm", "random_states", c.random_states, origin);
+    get(t, "algorithm", "random_dist_min", c.random_dist_min, origin);
+    get(t, "algorithm", "random_dist_max", c.random_dist_max, origin);
+    get(t, "algorithm", "max_train_cycles", c.max_train_cycles, origin);
     get(t, "schedule", "episodes", c.episodes, origin);
     get(t, "schedule", "episodes_per_iteration", c.episodes_per_iteration, origin);
     get(t, "schedule", "eval_every", c.eval_every, origin);

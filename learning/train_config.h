@@ -39,6 +39,10 @@ struct TrainConfig {
     double epsilon = 0.05;          ///< exploration
     int fit_epochs = 100;           ///< fvi: RPROP epochs per iteration
     std::size_t buffer_states = 60000;
+    int random_states = 0;          ///< fvi: extra states per iteration drawn broadly (below)
+    double random_dist_min = 1.0;   ///< m, ball distance range of those states
+    double random_dist_max = 25.0;
+    int max_train_cycles = 100;     ///< training episodes stop here (truncated: no MC target)
 
     // [schedule]
     std::int64_t episodes = 10000;

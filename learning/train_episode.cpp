@@ -2,6 +2,7 @@
 #include "learning/train_episode.h"
 
 #include <algorithm>
+#include <limits>
 #include <thread>
 
 #include "learning/situations.h"
@@ -18,7 +19,8 @@ skills::SimState simStateOfSituation(const Situation& s) {
 }
 
 std::vector<double> TrainingEpisode::returns() const {
-    std::vector<double> g(visited.size());
+    std::vector<double> g(visited.size(), std::numeric_limits<double>::infinity());
+    if (truncated) return g;  // the outcome is unknown: no Monte Carlo target
     // A failed episode is charged like the benchmark charges it: every remaining cycle up to
     // the limit, which is what the visited states already paid (the last state pays nothing
     // extra), so the tail sum is the right target either way.
@@ -33,7 +35,7 @@ std::vector<double> TrainingEpisode::returns() const {
 TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& noise_free,
                                    const skills::SimState& start, const valuefn::ValueFunction& v,
                                    const skills::LearntActionConfig& cfg, double epsilon,
-                                   ph::Rng& rng) {
+                                   ph::Rng& rng, int max_cycles) {
     TrainingEpisode ep;
     std::vector<skills::LearntAction> actions;
     skills::SimState s = start;
@@ -44,6 +46,11 @@ TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& nois
             return ep;
         }
         if (k == kMaxEpisodeCycles) break;
+        if (k >= max_cycles) {
+            ep.cycles = kMaxEpisodeCycles;
+            ep.truncated = true;
+            return ep;
+        }
         int best = 0;
         skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
         if (epsilon > 0.0 && rng.bernoulli(epsilon)) {

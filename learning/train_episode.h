@@ -27,6 +27,7 @@ struct TrainingEpisode {
     std::vector<VisitedState> visited;
     int cycles = 0;          ///< benchmark length (kMaxEpisodeCycles on failure)
     bool success = false;
+    bool truncated = false;  ///< stopped at a training cap below the benchmark limit
     /// Realised cost-to-go from visited[k] (sum of costs from k on; failures count the cycles
     /// to kMaxEpisodeCycles): the TD(1) / Monte Carlo target.
     std::vector<double> returns() const;
@@ -38,7 +39,7 @@ struct TrainingEpisode {
 TrainingEpisode runTrainingEpisode(const physics::Model& model, const physics::Model& noise_free,
                                    const skills::SimState& start, const valuefn::ValueFunction& v,
                                    const skills::LearntActionConfig& cfg, double epsilon,
-                                   physics::Rng& rng);
+                                   physics::Rng& rng, int max_cycles = kMaxEpisodeCycles);
 
 /// Length of a greedy episode only (no recording), benchmark convention.
 int greedyEpisodeCycles(const physics::Model& model, const physics::Model& noise_free,

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -148,6 +149,10 @@ Trainer::Trainer(TrainConfig cfg, TrainRunOptions opt) : cfg_(std::move(cfg)), o
     sampler_ = std::make_unique<StartSampler>(cfg_.sampler, nf_);
     // The held-out set: canonical draws from their own seed, never used for training starts.
     heldout_ = generateSituations(cfg_.eval_count, cfg_.eval_seed, model_.server);
+    std::vector<int> mb(heldout_.size());
+    parallelFor(heldout_.size(), cfg_.threads, [&](std::size_t i) { mb[i] = mbCycles(nf_, heldout_[i]); });
+    for (int c : mb) heldout_mb_ += c;
+    heldout_mb_ /= static_cast<double>(std::max<std::size_t>(1, mb.size()));
 }
 
 Trainer::~Trainer() = default;
@@ -286,6 +291,7 @@ void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
     // Episode-based TD(1) (the paper's Algorithm 2): every visited state moves towards the
     // realised cost-to-go of its episode, episodes in index order.
     for (const auto& ep : eps) {
+        if (ep.truncated) continue;  // no realised return to move towards
         const auto g = ep.returns();
         for (std::size_t k = 0; k < ep.visited.size(); ++k) {
             const auto x = skills::encodeSim(ep.visited[k].state);
@@ -297,17 +303,25 @@ void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
 double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     // Fitted value iteration: a ring buffer of visited states; every iteration recomputes each
     // state's one-step lookahead backup under the current V and refits V to them in batch.
+    auto push = [&](const BufferEntry& e) {
+        if (buffer_.size() < cfg_.buffer_states) {
+            buffer_.push_back(e);
+        } else {
+            buffer_[buffer_next_] = e;
+            buffer_next_ = (buffer_next_ + 1) % buffer_.size();
+        }
+    };
     for (const auto& ep : eps) {
         const auto g = ep.returns();
-        for (std::size_t k = 0; k < ep.visited.size(); ++k) {
-            BufferEntry e{ep.visited[k].state, g[k]};
-            if (buffer_.size() < cfg_.buffer_states) {
-                buffer_.push_back(e);
-            } else {
-                buffer_[buffer_next_] = e;
-                buffer_next_ = (buffer_next_ + 1) % buffer_.size();
-            }
-        }
+        for (std::size_t k = 0; k < ep.visited.size(); ++k) push({ep.visited[k].state, g[k]});
+    }
+    // Broad states (canonical, but the ball anywhere from near to far) so the backups reach
+    // the terminal region before the policy does: no Monte Carlo target for them.
+    for (int i = 0; i < cfg_.random_states; ++i) {
+        ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xB70ADULL,
+                                     static_cast<std::uint64_t>(st_.iteration) * 1000003ULL + i));
+        const Situation s = drawCanonicalSituation(rng, nf_, i, cfg_.random_dist_min, cfg_.random_dist_max);
+        push({simStateOfSituation(s), std::numeric_limits<double>::infinity()});
     }
     const std::size_t n = buffer_.size();
     Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 6);
@@ -321,7 +335,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         const double backup = std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
                                          double(kMaxEpisodeCycles));
         double t = backup;
-        if (cfg_.target == "mc") t = e.ret;
+        if (cfg_.target == "mc" && std::isfinite(e.ret)) t = e.ret;
         else if (cfg_.target == "min") t = std::min(backup, e.ret);
         const auto x = skills::encodeSim(e.s);
         const auto row = static_cast<Eigen::Index>(i);
@@ -389,7 +403,7 @@ void Trainer::iterate() {
             const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
             ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
             eps[i] = runTrainingEpisode(model_, nf_, simStateOfSituation(starts[b0 + i]), *v_, a,
-                                        cfg_.epsilon, rng);
+                                        cfg_.epsilon, rng, cfg_.max_train_cycles);
         });
         return eps;
     };
@@ -446,10 +460,10 @@ void Trainer::progress(const CurvePoint& p, double eps_per_s) const {
     const int width = 30, fill = static_cast<int>(frac * width);
     std::string bar(static_cast<std::size_t>(fill), '#');
     bar.resize(static_cast<std::size_t>(width), '.');
-    std::fprintf(stderr, "%s[%s] %5.1f%% it %d ep %lld | %.0f ep/s | eval %.3f (best %.3f @%d) | turn x%.3f%s",
+    std::fprintf(stderr, "%s[%s] %5.1f%% it %d ep %lld | %.0f ep/s | eval %.3f (best %.3f @%d, MB %.3f) | turn x%.3f%s",
                  isatty(2) ? "\r" : "", bar.c_str(), 100.0 * frac, st_.iteration,
                  static_cast<long long>(st_.episodes), eps_per_s, p.eval_mean, st_.best_eval,
-                 st_.best_iteration, st_.turn_cost_factor, isatty(2) ? "" : "\n");
+                 st_.best_iteration, heldout_mb_, st_.turn_cost_factor, isatty(2) ? "" : "\n");
     std::fflush(stderr);
 }
 

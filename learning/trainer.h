@@ -62,6 +62,8 @@ public:
     int run();
     const TrainState& state() const { return st_; }
     const valuefn::ValueFunction& value() const { return *v_; }
+    /// MB's mean cycles on the held-out set (noise-free).
+    double heldoutMbMean() const { return heldout_mb_; }
 
 private:
     struct BufferEntry {
@@ -85,6 +87,7 @@ private:
     std::unique_ptr<valuefn::ValueFunction> v_;
     std::unique_ptr<StartSampler> sampler_;
     std::vector<Situation> heldout_;
+    double heldout_mb_ = 0.0;  ///< MB's mean on the held-out set (the reference line)
     std::vector<BufferEntry> buffer_;
     std::size_t buffer_next_ = 0;
     TrainState st_;

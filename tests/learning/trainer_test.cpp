@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// The training loop's checkpoint contract: a run stopped midway (as if killed right after a
+// checkpoint) and resumed ends bit-identical to an uninterrupted run; a changed config or a
+// damaged checkpoint is refused with a clear message.
+#include "learning/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "learning/valuefn/value_file.h"
+
+namespace rc2d::learn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kTiny = R"(
+name = "resume-test"
+seed = 5
+threads = 2
+[value]
+kind = "mlp"
+layers = [6, 6, 1]
+[algorithm]
+kind = "fvi"
+epsilon = 0.1
+fit_epochs = 10
+buffer_states = 2000
+random_states = 100
+max_train_cycles = 30
+[schedule]
+episodes = 48
+episodes_per_iteration = 12
+eval_count = 8
+[actions]
+turn_step_deg = 30
+dash_powers = [100]
+[shaping]
+enabled = true
+[weak]
+share = 0.5
+probe = 6
+)";
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// curve.csv without the wall-time column (the only field allowed to differ).
+std::string curveWithoutWall(const fs::path& p) {
+    std::istringstream in(slurp(p));
+    std::string line, out;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cols;
+        std::stringstream ls(line);
+        std::string c;
+        while (std::getline(ls, c, ',')) cols.push_back(c);
+        cols.erase(cols.begin() + 2);
+        for (const auto& x : cols) out += x + ",";
+        out += "\n";
+    }
+    return out;
+}
+
+class TrainerResume : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rc2d_trainer_test_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    int run(const std::string& text, const std::string& out, bool resume, std::int64_t stop = -1) {
+        TrainRunOptions o;
+        o.out_dir = (dir_ / out).string();
+        o.resume = resume;
+        o.stop_after_episodes = stop;
+        o.progress = false;
+        Trainer t(parseTrainConfig(text, "tiny"), o);
+        return t.run();
+    }
+    fs::path dir_;
+};
+
+TEST_F(TrainerResume, StoppedAndResumedRunEqualsAnUninterruptedOne) {
+    ASSERT_EQ(run(kTiny, "full", false), 0);
+    ASSERT_EQ(run(kTiny, "split", false, 24), 0);
+    EXPECT_TRUE(fs::exists(dir_ / "split" / "state.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "split" / "model_final.rc2dv"));  // stopped midway
+    ASSERT_EQ(run(kTiny, "split", true), 0);
+    const auto a = slurp(dir_ / "full" / "model_final.rc2dv");
+    const auto b = slurp(dir_ / "split" / "model_final.rc2dv");
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a, b) << "resumed model differs from the uninterrupted one";
+    EXPECT_EQ(curveWithoutWall(dir_ / "full" / "curve.csv"), curveWithoutWall(dir_ / "split" / "curve.csv"));
+    // Four iterations, one checkpoint pair left.
+    int ckpts = 0;
+    for (const auto& e : fs::directory_iterator(dir_ / "split"))
+        ckpts += e.path().filename().string().rfind("ckpt_", 0) == 0;
+    EXPECT_EQ(ckpts, 2);
+    // The final model loads as a learnt intercept model.
+    auto v = valuefn::loadValue((dir_ / "full" / "model_final.rc2dv").string());
+    ASSERT_TRUE(v.ok()) << v.message();
+    EXPECT_NE(v.value().metadata.find("rc2d-learnt-intercept"), std::string::npos);
+}
+
+TEST_F(TrainerResume, RefusesAChangedConfigAnExistingRunAndADamagedCheckpoint) {
+    ASSERT_EQ(run(kTiny, "r", false, 12), 0);
+    EXPECT_THROW(run(kTiny, "r", false), std::runtime_error);  // exists, no --resume
+    std::string changed = kTiny;
+    changed.replace(changed.find("seed = 5"), 8, "seed = 6");
+    try {
+        run(changed, "r", true);
+        ADD_FAILURE() << "a changed config was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("config differs"), std::string::npos) << e.what();
+    }
+    const fs::path value = dir_ / "r" / "ckpt_000001.value";
+    ASSERT_TRUE(fs::exists(value));
+    fs::resize_file(value, fs::file_size(value) - 5);
+    try {
+        run(kTiny, "r", true);
+        ADD_FAILURE() << "a truncated checkpoint was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace rc2d::learn
