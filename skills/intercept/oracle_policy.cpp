@@ -48,29 +48,42 @@ void OraclePolicy::reset() {
 InterceptDecision OraclePolicy::decide(const InterceptContext& ctx) {
     const ph::Model& model = *ctx.model;
     if (simStateOf(ctx).kickable(model)) return {ph::NoCommand{}, 0};
-    if (!have_plan_ || next_ >= plan_.commands.size() || !sameState(expected_, ctx)) plan(ctx);
-    if (plan_.commands.empty() || next_ >= plan_.commands.size()) {
-        have_plan_ = false;
+    const bool plan_done = plan_.cycles >= 0 && next_ >= plan_.commands.size();
+    if (!have_plan_ || plan_done || !sameState(expected_, ctx)) plan(ctx);
+    ph::BodyCommand cmd;
+    std::optional<int> predicted;
+    if (plan_.cycles >= 0 && next_ < plan_.commands.size()) {
+        cmd = plan_.commands[next_];
+        predicted = plan_.cycles - static_cast<int>(next_);
+        ++next_;
+    } else {
         // No sequence in D reaches the ball within the horizon: run at its final position.
+        // While the world follows this fallback there is nothing to re-plan (noise-free, the
+        // search has shown that nothing in D reaches the ball within the horizon).
         predictBall(model, ctx.ball, kInterceptHorizon, traj_);
-        return {turnOrDash(model, ctx.self, traj_.back(), TurnTolerance{}), std::nullopt};
+        cmd = turnOrDash(model, ctx.self, traj_.back(), TurnTolerance{});
     }
-    const ph::BodyCommand cmd = plan_.commands[next_];
-    const int remaining = plan_.cycles - static_cast<int>(next_);
-    ++next_;
     ph::Rng rng(0);
     expected_ = simStateOf(ctx);
     expected_.advance(model, cmd, rng);
-    return {cmd, remaining};
+    return {cmd, predicted};
 }
 
 void OraclePolicy::plan(const InterceptContext& ctx) {
     Plan best;
-    searchSeeds(ctx, best);
-    searchFamily(ctx, best);
+    const ph::Model& model = *ctx.model;
+    // If even the admissible bound says the ball is out of reach for the whole horizon, no
+    // sequence can make it: skip both searches.
+    predictBall(model, ctx.ball, kInterceptHorizon, traj_);
+    reachBoundTable(model, ctx.self, kInterceptHorizon, reach_);
+    if (lowerBound(traj_, reach_, ctx.self.pos, kickableArea(model, ctx.self), 0,
+                   kInterceptHorizon) <= kInterceptHorizon) {
+        searchSeeds(ctx, best);
+        searchFamily(ctx, best);
+    }
     plan_ = std::move(best);
     next_ = 0;
-    have_plan_ = plan_.cycles >= 0;
+    have_plan_ = true;
 }
 
 void OraclePolicy::searchSeeds(const InterceptContext& ctx, Plan& best) {
