@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "agent/player.h"
+#include "agent/team/team_play_adapter.h"
 
 #include <algorithm>
 #include <variant>
@@ -35,6 +36,7 @@ double msSince(Clock::time_point t) {
 Player::Player(PlayerOptions options, std::shared_ptr<spdlog::logger> log)
     : opt_(std::move(options)), log_(std::move(log)) {
     synch_active_ = opt_.synch;
+    team_ = std::make_unique<TeamPlay>(TeamPlayConfig::fromEnvironment());
     if (!opt_.record_path.empty()) {
         record_.open(opt_.record_path);
         if (!record_) throw std::runtime_error("cannot write " + opt_.record_path);
@@ -200,7 +202,8 @@ void Player::handle(std::string_view raw) {
 void Player::act() {
     pending_ = false;
     if (!initialised_) return;
-    const Decision d = decide(wm_, opt_.slot, opt_.view, memory_);
+    Decision d = decide(wm_, opt_.slot, opt_.view, memory_);
+    team_->refine(wm_, opt_.slot, d);
     std::string out = net::serializeCommands(d.commands);
     if (d.view) net::appendCommand(out, *d.view);
     if (!out.empty()) send(out);

@@ -19,6 +19,8 @@ class UdpClient;
 
 namespace rc2d::agent {
 
+class TeamPlay;  // agent/team/team_play_adapter.h: the team play (issue 6)
+
 /// How `rc2d play` was asked to run.
 struct PlayerOptions {
     std::string host = "127.0.0.1";
@@ -79,6 +81,7 @@ private:
     std::unique_ptr<net::UdpClient> udp_;
     wm::WorldModel wm_;
     BehaviorMemory memory_;
+    std::unique_ptr<TeamPlay> team_;
     PlayerStats stats_;
     std::ofstream record_;
     bool initialised_ = false;
