@@ -15,6 +15,8 @@ namespace rc2d::trace {
 namespace {
 
 const std::string kDir = std::string(RC2D_TEST_DATA_DIR) + "/physics/";
+// Extra captures of this folder (capture/capture_extra.py, see data/README.md).
+const std::string kExtraDir = std::string(RC2D_SOURCE_DIR) + "/tests/physics/data/";
 
 physics::Model modelFor(const std::string& trace_path) {
     auto hs = loadHandshake(handshakePathFor(trace_path));
@@ -39,10 +41,11 @@ void printReport(const ReplayReport& rep) {
     }
 }
 
-void expectWithinPrecision(const std::string& file, std::size_t expected_records) {
-    const Trace t = load(kDir + file);
+void expectWithinPrecision(const std::string& file, std::size_t expected_records,
+                           const std::string& dir = kDir) {
+    const Trace t = load(dir + file);
     ASSERT_EQ(t.records.size(), expected_records);
-    const physics::Model model = modelFor(kDir + file);
+    const physics::Model model = modelFor(dir + file);
     const ReplayReport rep = replayTrace(t, model, 7);
     printReport(rep);
     EXPECT_EQ(rep.records, static_cast<int>(expected_records));
@@ -57,6 +60,32 @@ void expectWithinPrecision(const std::string& file, std::size_t expected_records
 TEST(GoldenPhysics, NoiseFreeTraceWithinPrintPrecision) { expectWithinPrecision("noisefree.jsonl", 2904); }
 
 TEST(GoldenPhysics, GoalieCatchTraceWithinPrintPrecision) { expectWithinPrecision("goalie_catch.jsonl", 41); }
+
+// Goal posts (ball head-on, glancing, from inside the goal, starting inside a post, a player
+// dashing into a post), bipedal dashes at rest and moving, and kick + bipedal dash in one cycle.
+TEST(GoldenPhysics, ExtraPostsAndBipedalTraceWithinPrintPrecision) {
+    expectWithinPrecision("extra.jsonl", 87, kExtraDir);
+}
+
+// Players running out of the pitch + 5 m box with the referees on: the field clamp.
+TEST(GoldenPhysics, ExtraFieldClampTraceWithinPrintPrecision) {
+    expectWithinPrecision("extra_referee.jsonl", 12, kExtraDir);
+}
+
+// The post cases must really bounce, or the test above would prove nothing about posts.
+TEST(GoldenPhysics, ExtraTraceReallyHitsThePosts) {
+    const Trace t = load(kExtraDir + "extra.jsonl");
+    int reversed = 0;
+    for (const auto& r : t.records) {
+        if (r.scenario != "post") continue;
+        const auto& b = r.before;
+        const auto& a = r.after;
+        if (b.ball.vx * a.ball.vx < 0.0 || b.ball.vy * a.ball.vy < -1e-12 || b.player.vx * a.player.vx < 0.0) {
+            ++reversed;
+        }
+    }
+    EXPECT_GE(reversed, 5);
+}
 
 }  // namespace
 }  // namespace rc2d::trace

@@ -13,7 +13,10 @@ namespace {
 
 physics::PlayerCommands cmds(std::vector<std::string> t) {
     auto r = parseCommands(t);
-    EXPECT_TRUE(std::holds_alternative<physics::PlayerCommands>(r));
+    if (auto* e = std::get_if<Error>(&r)) {
+        ADD_FAILURE() << e->message;
+        return {};
+    }
     return std::get<physics::PlayerCommands>(r);
 }
 

@@ -54,6 +54,11 @@ using BodyCommand = std::variant<NoCommand, Dash, BipedalDash, Turn, Kick, Tackl
 struct PlayerCommands {
     BodyCommand body = NoCommand{};
     std::optional<double> turn_neck_deg;  ///< (turn_neck M), its own slot
+    /// A bipedal dash sent AFTER the body command: it only checks the leg slots, which kick
+    /// and catch do not use, so (kick ..)(dash (l ..) (r ..)) does both (fact sheet Q1). It
+    /// is dropped after a dash, turn, tackle or applied move (those fill the legs), except
+    /// when a tackle freeze blocked that body command. A bipedal dash sent first is `body`.
+    std::optional<BipedalDash> legs;
 };
 
 }  // namespace rc2d::physics

@@ -50,7 +50,7 @@ inline Vec2 polarNoise(double max_r, Rng& rng) {
 
 inline bool kickAllowed(StepMode m) { return m == StepMode::PlayOn || m == StepMode::SetPlay; }
 
-// Command application on receipt (player.cpp). Each returns true if it used the body slot.
+// Command application on receipt (player.cpp).
 void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng);
 void applyTurnNeck(const Model& model, PlayerState& p, double moment_deg);
 void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
@@ -59,7 +59,8 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
                  const Tackle& t, StepMode mode, Rng& rng, StepEvents& ev);
 void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                 const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
-void applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+/// Player::move; true if the move was applied (it then fills the leg slots).
+bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                const Move& mv, StepMode mode, Rng& rng);
 
 /// Player::applyDashEffect with the legs filled from this cycle's command.

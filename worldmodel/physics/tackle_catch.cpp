@@ -124,7 +124,7 @@ void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> play
     }
 }
 
-void applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                const Move& mv, StepMode mode, Rng& rng) {
     const auto& sp = model.server;
     PlayerState& p = players[static_cast<std::size_t>(index)];
@@ -132,12 +132,18 @@ void applyMove(const Model& model, BallState& ball, std::span<PlayerState> playe
     if (mode == StepMode::BeforeKickOff) {
         p.pos = {mv.x * s, mv.y * s};
         resolveCollisions(model, ball, players, mode, rng);
-    } else if (mode == StepMode::SetPlay && ball.holder == index) {
+        return true;
+    }
+    if (mode == StepMode::SetPlay && ball.holder == index) {
+        // Beyond goalie_max_moves the server answers (error too_many_moves) but the command
+        // still counts as done.
         if (sp.goalie_max_moves < 0 || p.goalie_moves < sp.goalie_max_moves) {
             p.pos = {mv.x * s, mv.y * s};
             ++p.goalie_moves;
         }
+        return true;
     }
+    return false;
 }
 
 }  // namespace rc2d::physics::detail

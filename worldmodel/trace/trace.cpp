@@ -136,6 +136,10 @@ Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& te
         if (!body_set) {
             out.body = *body;
             body_set = true;
+        } else if (!out.legs && std::holds_alternative<physics::BipedalDash>(*body)) {
+            // A later bipedal dash checks only the legs (fact sheet Q1); step() decides
+            // whether the first command left them free.
+            out.legs = std::get<physics::BipedalDash>(*body);
         }
     }
     return out;

@@ -78,7 +78,8 @@ Result<Trace> loadTrace(const std::string& path);
 
 /// Parses player commands as sent ("(dash 80 30)", "(turn_neck 15)", "(dash (l 100 0))" ...)
 /// into what the model acts on. The server keeps the first body command and the first
-/// turn_neck of a cycle; commands the physics ignores (say, change_view, ...) are skipped.
+/// turn_neck of a cycle, and a later bipedal dash goes to PlayerCommands::legs; commands the
+/// physics ignores (say, change_view, ...) are skipped.
 Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& texts);
 
 /// The parameters a player learns at connection, from a handshake dump (one message a line).
