@@ -58,7 +58,7 @@ struct PlayerCommands {
     /// and catch do not use, so (kick ..)(dash (l ..) (r ..)) does both (fact sheet Q1). It
     /// is dropped after a dash, turn, tackle or applied move (those fill the legs), except
     /// when a tackle freeze blocked that body command. A bipedal dash sent first is `body`.
-    std::optional<BipedalDash> legs;
+    std::optional<BipedalDash> legs = std::nullopt;
 };
 
 }  // namespace rc2d::physics
