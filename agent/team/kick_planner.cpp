@@ -101,6 +101,16 @@ std::optional<int> KickPlanner::opponentsReach(const TeamView& v, const BallPath
     return best;
 }
 
+bool KickPlanner::fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const {
+    for (const auto& o : v.opponents) {
+        if (o.goalie) continue;
+        Mover m = moverOf(*reach_, o, false);
+        m.reach_radius = reach_->reachRadius(m) + 0.1 * std::min(o.age, 10);
+        if (reach_->cyclesToBall(m, path, horizon)) return true;
+    }
+    return false;
+}
+
 std::optional<KickPlan> KickPlanner::planFor(const TeamView& v, Vec2 target, double speed,
                                              KickKind kind) const {
     const Vec2 dir = target - v.ball.pos;
@@ -119,8 +129,12 @@ std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptio
     if (!o.allow_shoot) return std::nullopt;
     const double gx = o.goal_x;
     if (std::abs(gx - v.ball.pos.x) > 32.0) return std::nullopt;  // too far for a 3 m/cycle ball
-    std::optional<KickPlan> best;
-    for (double y = -6.0; y <= 6.0 + 1e-9; y += 1.0) {
+    // Close to the goal a shot that defenders can only reach late is still likely to score
+    // (they must also control it): the fallback is the target they reach latest.
+    const bool close = (Vec2{gx, 0.0} - v.ball.pos).norm() < o.close_shot_dist;
+    std::optional<KickPlan> best, fallback;
+    int fallback_t = -1;
+    for (double y = -6.3; y <= 6.3 + 1e-9; y += 0.9) {
         const Vec2 target{gx, y};
         const double dir = (target - v.ball.pos).angleRad();
         const double s = maxSpeedTowards(v.self, v.ball, dir);
@@ -136,8 +150,22 @@ std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptio
             }
         }
         if (t_goal < 0) continue;
-        const auto opp = opponentsReach(v, path, t_goal, o.opponent_extra_radius);
-        if (opp) continue;
+        // A shot is fast: only the belief error of the opponents' positions (their age) is
+        // added, not the general safety radius of passes.
+        const auto opp = opponentsReach(v, path, t_goal, 0.0);
+        if (opp) {
+            // Only the goalie can stop it: from close range that is still a likely goal (a
+            // ball at 2+ m/cycle near the post is rarely caught). Prefer the shot the goalie
+            // reaches latest.
+            if (close && *opp > fallback_t && !fieldPlayersReach(v, path, t_goal)) {
+                if (auto plan = planFor(v, target, s, KickKind::Shoot)) {
+                    fallback = plan;
+                    fallback_t = *opp;
+                    fallback->margin = *opp - t_goal;
+                }
+            }
+            continue;
+        }
         // Safer shots are further from the nearest defender's reach: use the closest opponent
         // distance to the path's midpoint as a tie-breaker, and prefer the far post.
         double clearance = 100.0;
@@ -153,7 +181,7 @@ std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptio
         plan->margin = 99;
         if (!best || plan->score > best->score) best = plan;
     }
-    return best;
+    return best ? best : fallback;
 }
 
 std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptions& o) const {

@@ -33,6 +33,8 @@ struct KickOptions {
     double offside_x = 52.5;       ///< m, receivers beyond this are offside (own frame)
     bool allow_shoot = true;       ///< false in indirect free kicks
     bool ball_must_leave_penalty_area = false;  ///< goal kicks
+    double close_shot_dist = 18.0;  ///< m from the goal centre: shoot if only the goalie can
+                                    ///< reach the shot
 };
 
 /// Kick maths and the evaluation of shots, passes and dribbles over an own-frame TeamView.
@@ -67,6 +69,8 @@ public:
                                       double extra_radius) const;
 
 private:
+    /// True when an opponent other than the goalie reaches the path within horizon.
+    bool fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const;
     std::optional<KickPlan> planFor(const TeamView& v, Vec2 target, double speed,
                                     KickKind kind) const;
 

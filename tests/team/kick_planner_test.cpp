@@ -53,6 +53,14 @@ TEST(KickPlanner, ShootsIntoAnEmptyGoalButNotThroughAWall) {
     EXPECT_TRUE(kp.bestShot(v, {}));
     for (int i = 0; i < 8; ++i) v.opponents.push_back(player(i + 1, {50.0, -7.0 + 2.0 * i}));
     EXPECT_FALSE(kp.bestShot(v, {}));
+    // From 14 m only a goalie in the way: the shot is still taken (close-range rule), but
+    // not from 30 m.
+    v.opponents = {player(1, {52.0, 0.0}, true)};
+    v.opponents[0].body_rad = geom::kPi / 2;
+    EXPECT_TRUE(kp.bestShot(v, {}));
+    auto far = playOnView(m, 10, {22.0, 0.0}, {22.6, 0.0});
+    far.opponents = {player(1, {45.0, 0.0}, true), player(2, {30.0, 0.0})};
+    EXPECT_FALSE(kp.bestShot(far, {}));
     KickOptions indirect;
     indirect.allow_shoot = false;
     v.opponents.clear();
