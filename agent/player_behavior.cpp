@@ -158,7 +158,7 @@ std::optional<double> neckTowardsBall(const wm::WorldModel& wm, const physics::B
     }
     want_deg = std::clamp(std::round(want_deg), -90.0, 90.0);
     const double cur = std::round(radToDeg(me.neck_rad));
-    const double moment = want_deg - cur;
+    const double moment = std::round(want_deg - cur);  // whole degrees keep the neck exact
     if (std::abs(moment) < 1.0) return std::nullopt;
     return clampMoment(moment);
 }

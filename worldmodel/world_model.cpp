@@ -278,6 +278,16 @@ void WorldModel::onHear(const net::Hear& hear) {
     using K = net::RefereeMessage::Kind;
     if (r.kind == K::PlayMode && r.play_mode != net::PlayMode::Unknown) {
         play_mode_ = r.play_mode;
+        if (play_mode_ == net::PlayMode::KickOffL || play_mode_ == net::PlayMode::KickOffR) {
+            // Every kick-off starts with the ball at rest on the centre spot (Stadium::kickOff
+            // calls placeBall(side, (0, 0))): known exactly without seeing it.
+            ball_filter_.reset({0.0, 0.0}, Cov2{1e-4, 0.0, 1e-4}, {}, Cov2{1e-6, 0.0, 1e-6});
+            ball_.cycles_since_seen = 0;
+            ball_.known = true;
+            ball_.pos = {};
+            ball_.vel = {};
+            ball_.pos_cov = ball_filter_.posCov();
+        }
     } else if (r.kind == K::Goal && r.side) {
         play_mode_ = *r.side == net::Side::Left ? net::PlayMode::AfterGoalL : net::PlayMode::AfterGoalR;
         if (*r.side == side_) our_score_ = r.score; else their_score_ = r.score;
