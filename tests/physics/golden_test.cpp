@@ -51,7 +51,8 @@ void expectWithinPrecision(const std::string& file, std::size_t expected_records
     EXPECT_EQ(rep.records, static_cast<int>(expected_records));
     for (std::size_t i = 0; i < kQuantityCount; ++i) {
         const auto& s = rep.stats[i];
-        EXPECT_EQ(s.count, static_cast<int>(expected_records));
+        // Ball quantities once per record, player quantities once per player and record.
+        EXPECT_GE(s.count, static_cast<int>(expected_records));
         EXPECT_EQ(s.violations, 0) << quantityName(static_cast<Quantity>(i)) << ": worst error "
                                    << s.worst_ratio << "x the tolerance at line " << s.worst_line;
     }
@@ -70,6 +71,13 @@ TEST(GoldenPhysics, ExtraPostsAndBipedalTraceWithinPrintPrecision) {
 // Players running out of the pitch + 5 m box with the referees on: the field clamp.
 TEST(GoldenPhysics, ExtraFieldClampTraceWithinPrintPrecision) {
     expectWithinPrecision("extra_referee.jsonl", 12, kExtraDir);
+}
+
+// Player-player collisions: a second player (TeamB 1, the right side) standing, dashed into
+// head-on and off-centre, both running at each other, overlapping at placement, and a
+// three-body case with the ball.
+TEST(GoldenPhysics, ExtraTwoPlayerTraceWithinPrintPrecision) {
+    expectWithinPrecision("extra_two_players.jsonl", 21, kExtraDir);
 }
 
 // The post cases must really bounce, or the test above would prove nothing about posts.

@@ -85,19 +85,34 @@ PreparedStep Replayer::prepare(const Record& r) {
             s.input.mode = physics::StepMode::SetPlay;
         }
     }
+    for (const auto& o : r.before.others) s.others.push_back(toPlayerState(o, false, o.left));
     if (r.trainer_moved_player) {
         // Stadium::movePlayer runs collisions() at once; `before` holds the requested spot.
-        physics::resolveCollisions(model_, s.ball, std::span<physics::PlayerState>(&s.player, 1), s.input.mode,
-                                   rng_);
+        std::vector<physics::PlayerState> all = gather(s);
+        physics::resolveCollisions(model_, s.ball, all, s.input.mode, rng_);
+        scatter(all, s);
     }
     return s;
 }
 
+std::vector<physics::PlayerState> Replayer::gather(const PreparedStep& s) {
+    std::vector<physics::PlayerState> all{s.player};
+    all.insert(all.end(), s.others.begin(), s.others.end());
+    return all;
+}
+
+void Replayer::scatter(const std::vector<physics::PlayerState>& all, PreparedStep& s) {
+    s.player = all[0];
+    for (std::size_t i = 0; i < s.others.size(); ++i) s.others[i] = all[i + 1];
+}
+
 PreparedStep Replayer::predict(const Record& r) {
     PreparedStep s = prepare(r);
-    const physics::StepEvents ev =
-        physics::step(model_, s.ball, std::span<physics::PlayerState>(&s.player, 1),
-                      std::span<const physics::PlayerCommands>(&r.commands, 1), rng_, s.input);
+    std::vector<physics::PlayerState> all = gather(s);
+    std::vector<physics::PlayerCommands> cmds(all.size());
+    cmds[0] = r.commands;  // the other players send nothing
+    const physics::StepEvents ev = physics::step(model_, s.ball, all, cmds, rng_, s.input);
+    scatter(all, s);
     s.input.mode = ev.mode_after;
     have_prev_ = true;
     prev_pmode_ = r.pmode_after;
@@ -107,35 +122,46 @@ PreparedStep Replayer::predict(const Record& r) {
     return s;
 }
 
+namespace {
+
+void comparePlayer(const ObservedPlayer& b, const ObservedPlayer& a, const physics::PlayerState& pred,
+                   ReplayReport& rep, int line) {
+    const double ppb = hyp(b.x, b.y), pvb = hyp(b.vx, b.vy);
+    const double ppa = hyp(a.x, a.y), pva = hyp(a.vx, a.vy);
+    add(rep, Quantity::PlayerPos, hyp(pred.pos.x - a.x, pred.pos.y - a.y), ppb + ppa + pvb + pva, line);
+    add(rep, Quantity::PlayerVel, hyp(pred.vel.x - a.vx, pred.vel.y - a.vy), pvb + pva, line);
+    const double body = pred.body_rad * physics::kRad2Deg;
+    const double neck = pred.neck_rad * physics::kRad2Deg;
+    add(rep, Quantity::Body, std::fabs(wrapDeg(body - a.body_deg)), std::fabs(b.body_deg) + std::fabs(a.body_deg),
+        line);
+    add(rep, Quantity::Neck, std::fabs(wrapDeg(neck - a.neck_deg)), std::fabs(b.neck_deg) + std::fabs(a.neck_deg),
+        line);
+    add(rep, Quantity::Stamina, std::fabs(pred.stamina - a.stamina), std::fabs(b.stamina) + std::fabs(a.stamina),
+        line);
+    add(rep, Quantity::Effort, std::fabs(pred.effort - a.effort), std::fabs(b.effort) + std::fabs(a.effort), line);
+    add(rep, Quantity::Recovery, std::fabs(pred.recovery - a.recovery), std::fabs(b.recovery) + std::fabs(a.recovery),
+        line);
+    add(rep, Quantity::Capacity, std::fabs(pred.capacity - a.capacity), std::fabs(b.capacity) + std::fabs(a.capacity),
+        line);
+}
+
+}  // namespace
+
 void compareRecord(const Record& r, const PreparedStep& pred, ReplayReport& rep) {
     const auto& b = r.before;
     const auto& a = r.after;
     const double bpb = hyp(b.ball.x, b.ball.y), bvb = hyp(b.ball.vx, b.ball.vy);
     const double bpa = hyp(a.ball.x, a.ball.y), bva = hyp(a.ball.vx, a.ball.vy);
-    const double ppb = hyp(b.player.x, b.player.y), pvb = hyp(b.player.vx, b.player.vy);
-    const double ppa = hyp(a.player.x, a.player.y), pva = hyp(a.player.vx, a.player.vy);
+
     // Positions inherit from the previous position and from the velocity that moved them.
     add(rep, Quantity::BallPos, hyp(pred.ball.pos.x - a.ball.x, pred.ball.pos.y - a.ball.y),
         bpb + bpa + bvb + bva, r.line);
     add(rep, Quantity::BallVel, hyp(pred.ball.vel.x - a.ball.vx, pred.ball.vel.y - a.ball.vy), bvb + bva, r.line);
-    add(rep, Quantity::PlayerPos, hyp(pred.player.pos.x - a.player.x, pred.player.pos.y - a.player.y),
-        ppb + ppa + pvb + pva, r.line);
-    add(rep, Quantity::PlayerVel, hyp(pred.player.vel.x - a.player.vx, pred.player.vel.y - a.player.vy),
-        pvb + pva, r.line);
-    const double body = pred.player.body_rad * physics::kRad2Deg;
-    const double neck = pred.player.neck_rad * physics::kRad2Deg;
-    add(rep, Quantity::Body, std::fabs(wrapDeg(body - a.player.body_deg)),
-        std::fabs(b.player.body_deg) + std::fabs(a.player.body_deg), r.line);
-    add(rep, Quantity::Neck, std::fabs(wrapDeg(neck - a.player.neck_deg)),
-        std::fabs(b.player.neck_deg) + std::fabs(a.player.neck_deg), r.line);
-    add(rep, Quantity::Stamina, std::fabs(pred.player.stamina - a.player.stamina),
-        std::fabs(b.player.stamina) + std::fabs(a.player.stamina), r.line);
-    add(rep, Quantity::Effort, std::fabs(pred.player.effort - a.player.effort),
-        std::fabs(b.player.effort) + std::fabs(a.player.effort), r.line);
-    add(rep, Quantity::Recovery, std::fabs(pred.player.recovery - a.player.recovery),
-        std::fabs(b.player.recovery) + std::fabs(a.player.recovery), r.line);
-    add(rep, Quantity::Capacity, std::fabs(pred.player.capacity - a.player.capacity),
-        std::fabs(b.player.capacity) + std::fabs(a.player.capacity), r.line);
+    comparePlayer(b.player, a.player, pred.player, rep, r.line);
+    // Further players are compared into the same player quantities (matched by order).
+    for (std::size_t i = 0; i < pred.others.size() && i < b.others.size() && i < a.others.size(); ++i) {
+        comparePlayer(b.others[i], a.others[i], pred.others[i], rep, r.line);
+    }
     ++rep.records;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "worldmodel/physics/model.h"
 #include "worldmodel/physics/rng.h"
@@ -61,6 +62,7 @@ struct ReplayReport {
 struct PreparedStep {
     physics::BallState ball;
     physics::PlayerState player;
+    std::vector<physics::PlayerState> others;  ///< Snapshot::others, same order
     physics::StepInput input;
 };
 
@@ -75,6 +77,9 @@ public:
     PreparedStep predict(const Record& r);
 
 private:
+    static std::vector<physics::PlayerState> gather(const PreparedStep& s);
+    static void scatter(const std::vector<physics::PlayerState>& all, PreparedStep& s);
+
     const physics::Model& model_;
     bool referees_;
     physics::Rng rng_;

@@ -24,17 +24,39 @@ bool num(const json& obj, const char* key, double& out, std::string& err) {
     return true;
 }
 
+bool readPlayer(const json& p, ObservedPlayer& o, std::string& err);
+
 bool readSnapshot(const json& j, Snapshot& s, std::string& err) {
     if (!j.is_object() || !j.contains("ball") || !j.contains("player")) {
         err = "snapshot needs 'ball' and 'player'";
         return false;
     }
     const json& b = j["ball"];
-    const json& p = j["player"];
     if (!num(b, "x", s.ball.x, err) || !num(b, "y", s.ball.y, err) || !num(b, "vx", s.ball.vx, err) ||
         !num(b, "vy", s.ball.vy, err))
         return false;
-    auto& o = s.player;
+    if (!readPlayer(j["player"], s.player, err)) return false;
+    if (j.contains("others")) {
+        if (!j["others"].is_array()) {
+            err = "'others' must be a list";
+            return false;
+        }
+        for (const auto& oj : j["others"]) {
+            ObservedPlayer o;
+            if (!readPlayer(oj, o, err)) return false;
+            o.left = oj.value("side", "l") != "r";
+            o.unum = oj.value("unum", 0);
+            s.others.push_back(std::move(o));
+        }
+    }
+    return true;
+}
+
+bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
+    if (!p.is_object()) {
+        err = "a player must be an object";
+        return false;
+    }
     if (!num(p, "x", o.x, err) || !num(p, "y", o.y, err) || !num(p, "vx", o.vx, err) ||
         !num(p, "vy", o.vy, err) || !num(p, "body", o.body_deg, err) || !num(p, "neck", o.neck_deg, err) ||
         !num(p, "stamina", o.stamina, err) || !num(p, "effort", o.effort, err) ||

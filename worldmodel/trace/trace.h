@@ -36,11 +36,16 @@ struct ObservedPlayer {
     double stamina = 0, effort = 0, recovery = 0, capacity = 0;
     int type = 0;
     std::vector<std::string> flags;  ///< fullstate state letters, e.g. "k", "t"
+    bool left = true;                ///< side (the recorded player is always l 1)
+    int unum = 1;
 };
 
 struct Snapshot {
     ObservedBall ball;
     ObservedPlayer player;
+    /// Further players (optional "others" list, e.g. tests/physics/data/extra_two_players.jsonl);
+    /// they send no commands. Stepped in this order after the recorded player.
+    std::vector<ObservedPlayer> others;
 };
 
 /// One simulated cycle of a physics trace (fixtures README, "Record format").

@@ -5,8 +5,9 @@ of tests/data/physics (fixtures README, "physics/"), for what the bundled traces
 goal posts, bipedal dashes and the players' field clamp (which needs the referees).
 
 Usage: capture_extra.py SERVER_BINARY OUT_DIR [BASE_PORT]
-Writes OUT_DIR/extra.jsonl (+ extra.meta.json, extra_player_handshake.txt) and
-OUT_DIR/extra_referee.jsonl (+ meta, handshake). Loopback only; the server is killed after.
+Writes OUT_DIR/extra.jsonl (+ extra.meta.json, extra_player_handshake.txt),
+OUT_DIR/extra_referee.jsonl and OUT_DIR/extra_two_players.jsonl (+ meta, handshake; the
+records of the last one have an extra "others" list with the second player, TeamB 1). Loopback only; the server is killed after.
 """
 import json, os, re, socket, subprocess, sys, tempfile, time
 
@@ -35,26 +36,40 @@ class Client:
 
 NUM = r"(-?[0-9.eE+-]+)"
 BALL_RE = re.compile(r"\(\(b\) " + " ".join([NUM] * 4) + r"\)")
-PLAYER_RE = re.compile(r"\(\(p l 1 (g )?(\d+)\) " + " ".join([NUM] * 6) +
+PLAYER_RE = re.compile(r"\(\(p ([lr]) (\d+) (g )?(\d+)\) " + " ".join([NUM] * 6) +
                        r" \(focus_point [^)]*\) \(stamina " + " ".join([NUM] * 4) + r"\)([^)]*)\)")
+
+
+def parse_player(m):
+    vals = [float(x) for x in m.groups()[4:14]]
+    player = dict(zip("x y vx vy body neck stamina effort recovery capacity".split(), vals))
+    player["type"] = int(m.group(4))
+    flags = m.group(15).split()
+    if flags:
+        player["flags"] = flags
+    return player
 
 
 def parse_fullstate(fs):
     b = BALL_RE.search(fs)
-    p = PLAYER_RE.search(fs)
     pm = re.search(r"\(pmode (\w+)\)", fs).group(1)
-    vals = [float(x) for x in p.groups()[2:12]]
-    player = dict(zip("x y vx vy body neck stamina effort recovery capacity".split(), vals))
-    player["type"] = int(p.group(2))
-    flags = p.group(13).split()
-    if flags:
-        player["flags"] = flags
-    ball = dict(zip("x y vx vy".split(), [float(x) for x in b.groups()]))
-    return {"ball": ball, "player": player}, pm
+    out = {"ball": dict(zip("x y vx vy".split(), [float(x) for x in b.groups()]))}
+    others = []
+    for m in PLAYER_RE.finditer(fs):
+        if m.group(1) == "l" and m.group(2) == "1":
+            out["player"] = parse_player(m)
+        else:
+            o = parse_player(m)
+            o["side"] = m.group(1)
+            o["unum"] = int(m.group(2))
+            others.append(o)
+    if others:
+        out["others"] = others
+    return out, pm
 
 
 class Capture:
-    def __init__(self, server, port, extra_opts, name, out_dir):
+    def __init__(self, server, port, extra_opts, name, out_dir, opponent=False):
         self.conf = tempfile.mkdtemp(prefix="rcsscfg_")
         self.logd = tempfile.mkdtemp(prefix="rcsslog_")
         self.opts = [f"server::port={port}", f"server::coach_port={port + 1}",
@@ -75,12 +90,18 @@ class Capture:
             self.handshake.append(m)
             if m.startswith("(ok synch_see)"):
                 break
+        self.other = None
+        if opponent:
+            # A second player, TeamB 1, that only ever sends (done): a body to collide with.
+            self.other = Client(port, "(init TeamB (version 19))")
+            while not self.other.recv().startswith("(ok synch_see)"):
+                pass
         self.trainer = Client(port + 1, "(init (version 19))")
         self.trainer_wait("(init ok)")
         self.records = []
         self.last_fs = self.wait_think()
         self.trainer_cmd("(change_mode play_on)")
-        self.player.send("(done)")
+        self.done()
         self.last_fs = self.wait_think()
 
     def trainer_wait(self, head):
@@ -102,7 +123,34 @@ class Capture:
             if m.startswith("(fullstate"):
                 fs = m
             elif m.startswith("(think)"):
-                return fs
+                break
+        # If a cycle ran before our commands arrived (start-up race), the next one is already
+        # queued: drain to the newest think so `before` is the state the commands act on.
+        self.player.s.settimeout(0.2)
+        try:
+            while True:
+                m = self.player.recv()
+                if m.startswith("(fullstate"):
+                    fs = m
+        except socket.timeout:
+            pass
+        self.player.s.settimeout(5.0)
+        if self.other:
+            while not self.other.recv().startswith("(think)"):
+                pass
+            self.other.s.settimeout(0.05)
+            try:
+                while True:
+                    self.other.recv()
+            except socket.timeout:
+                pass
+            self.other.s.settimeout(5.0)
+        return fs
+
+    def done(self):
+        self.player.send("(done)")
+        if self.other:
+            self.other.send("(done)")
 
     def cycle(self, scenario, case, step, trainer, commands, before_override=None):
         before, _ = parse_fullstate(self.last_fs)
@@ -112,18 +160,26 @@ class Capture:
         if before_override:
             before["ball"].update(before_override.get("ball", {}))
             before["player"].update(before_override.get("player", {}))
+            for o, ov in zip(before.get("others", []), before_override.get("others", [])):
+                o.update(ov)
             src = {"ball": "trainer_set", "player_kinematics": "trainer_set",
                    "player_stamina": "recover (effort=effort_max of type)" if "(recover)" in trainer
                    else "fullstate"}
         if "(recover)" in trainer:
-            before["player"].update({"stamina": 8000.0, "effort": 1.0, "recovery": 1.0, "capacity": 130600.0})
+            for p in [before["player"]] + before.get("others", []):
+                p.update({"stamina": 8000.0, "effort": 1.0, "recovery": 1.0, "capacity": 130600.0})
         before["src"] = src
         before["player"].pop("flags", None)
+        for o in before.get("others", []):
+            o.pop("flags", None)
         for c in commands:
             self.player.send(c)
-        self.player.send("(done)")
+        self.done()
         cyc = int(re.match(r"\(fullstate (\d+)", self.last_fs).group(1))
         fs = self.wait_think()
+        after_cyc = int(re.match(r"\(fullstate (\d+)", fs).group(1))
+        if after_cyc != cyc + 1:
+            raise RuntimeError(f"out of step: commands at {cyc}, fullstate {after_cyc}")
         after, pm = parse_fullstate(fs)
         cmd = commands[0] if len(commands) == 1 else (commands if commands else "")
         self.records.append({"scenario": scenario, "case": case, "step": step, "cycle": cyc,
@@ -131,13 +187,23 @@ class Capture:
                              "after_cycle": cyc + 1, "pmode_after": pm, "fullstate_after": fs})
         self.last_fs = fs
 
-    def setup(self, scenario, case, ball, player, commands, chain=0, chain_commands=None):
+    def setup(self, scenario, case, ball, player, commands, chain=0, chain_commands=None, opponent=None):
         bx, by, bvx, bvy = ball
         px, py, body, pvx, pvy = player
-        trainer = ["(recover)", f"(move (ball) {bx} {by} 0 {bvx} {bvy})",
-                   f"(move (player TeamA 1) {px} {py} {body} {pvx} {pvy})"]
+        trainer = ["(recover)"]
+        if opponent:
+            # Park both players first: every player move resolves collisions at once, and the
+            # previous case's positions must not touch the new ones.
+            trainer += ["(move (player TeamB 1) -30 -30 0 0 0)", "(move (player TeamA 1) -35 -30 0 0 0)"]
+        trainer += [f"(move (ball) {bx} {by} 0 {bvx} {bvy})",
+                    f"(move (player TeamA 1) {px} {py} {body} {pvx} {pvy})"]
+        if opponent:
+            ox, oy, obody, ovx, ovy = opponent
+            trainer.append(f"(move (player TeamB 1) {ox} {oy} {obody} {ovx} {ovy})")
         ov = {"ball": {"x": bx, "y": by, "vx": bvx, "vy": bvy},
               "player": {"x": px, "y": py, "vx": pvx, "vy": pvy, "body": body, "neck": 0.0}}
+        if opponent:
+            ov["others"] = [{"x": ox, "y": oy, "vx": ovx, "vy": ovy, "body": obody, "neck": 0.0}]
         self.cycle(scenario, case, 0, trainer, commands, ov)
         for k in range(chain):
             self.cycle(scenario, case, k + 1, [], chain_commands if chain_commands is not None else [])
@@ -205,6 +271,22 @@ def main():
                 ["(dash 100)"], chain=3, chain_commands=["(dash 100)"])
     finally:
         r.finish()
+    t = Capture(server, port + 20, ["server::coach=true"], "extra_two_players", out_dir, opponent=True)
+    try:
+        # Player-player collisions: TeamA 1 dashes into TeamB 1 standing (head-on, offset), both
+        # running at each other, an overlap at placement, and a three-body case with the ball.
+        t.setup("players", "dash_into_standing", (0.0, 30.0, 0.0, 0.0), (-2.0, 0.0, 0.0, 0.0, 0.0),
+                ["(dash 100)"], chain=4, chain_commands=["(dash 100)"], opponent=(0.0, 0.0, 180.0, 0.0, 0.0))
+        t.setup("players", "dash_into_offset", (0.0, 30.0, 0.0, 0.0), (-2.0, 0.0, 0.0, 0.0, 0.0),
+                ["(dash 100)"], chain=4, chain_commands=["(dash 100)"], opponent=(0.0, 0.35, 90.0, 0.0, 0.0))
+        t.setup("players", "head_on", (0.0, 30.0, 0.0, 0.0), (-1.0, 0.0, 0.0, 0.6, 0.0),
+                [], chain=3, opponent=(0.5, 0.0, 180.0, -0.6, 0.0))
+        t.setup("players", "overlap_at_placement", (0.0, 30.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0),
+                [], chain=2, opponent=(0.2, 0.1, 0.0, 0.0, 0.0))
+        t.setup("players", "three_body", (0.3, 0.05, 0.0, 0.0), (-1.5, 0.0, 0.0, 0.0, 0.0),
+                ["(dash 100)"], chain=3, chain_commands=["(dash 100)"], opponent=(0.75, 0.0, 180.0, 0.0, 0.0))
+    finally:
+        t.finish()
 
 
 if __name__ == "__main__":
