@@ -122,6 +122,7 @@ EvalSummary summarize(const PolicyRun& run, const PolicyRun* mb, const EvalSetti
         s.seed_means.push_back(meanOf(one));
         for (bool ok : run.success[k]) s.failures += ok ? 0 : 1;
     }
+    s.seed_stderr = stderrOf(s.seed_means);
     if (mb != nullptr && mb->ids == run.ids) {
         const std::vector<double> m = perSituationCycles(*mb);
         std::vector<double> diff(c.size());
@@ -157,6 +158,7 @@ nlohmann::ordered_json summaryToJson(const EvalSummary& s) {
     j["median"] = s.median;
     j["failures"] = s.failures;
     j["seed_means"] = s.seed_means;
+    j["seed_stderr"] = s.seed_stderr;
     if (s.has_vs_mb) {
         j["vs_mb_mean_diff"] = s.vs_mb_mean_diff;
         j["vs_mb_stderr"] = s.vs_mb_stderr;
@@ -174,9 +176,9 @@ nlohmann::ordered_json summaryToJson(const EvalSummary& s) {
 std::string formatTable(const std::vector<EvalSummary>& rows) {
     std::ostringstream out;
     char line[256];
-    std::snprintf(line, sizeof line, "%-14s %7s %6s %6s %5s %15s %17s %9s %9s\n", "policy",
-                  "mean", "stderr", "median", "fail", "vs mb (+-se)", "fast/eq/slow %",
-                  "us med", "us p99");
+    std::snprintf(line, sizeof line, "%-14s %7s %6s %7s %6s %5s %15s %17s %9s %9s\n", "policy",
+                  "mean", "stderr", "seed-se", "median", "fail", "vs mb (+-se)",
+                  "fast/eq/slow %", "us med", "us p99");
     out << line;
     for (const auto& r : rows) {
         char vs[32] = "-", share[32] = "-";
@@ -185,9 +187,12 @@ std::string formatTable(const std::vector<EvalSummary>& rows) {
             std::snprintf(share, sizeof share, "%.1f/%.1f/%.1f", 100 * r.vs_mb_faster,
                           100 * r.vs_mb_equal, 100 * r.vs_mb_slower);
         }
-        std::snprintf(line, sizeof line, "%-14s %7.3f %6.3f %6.1f %5d %15s %17s %9.1f %9.1f\n",
-                      r.policy.c_str(), r.mean, r.stderr_, r.median, r.failures, vs, share,
-                      r.decision_us_median, r.decision_us_p99);
+        char seed_se[16] = "-";
+        if (r.seeds > 1) std::snprintf(seed_se, sizeof seed_se, "%.3f", r.seed_stderr);
+        std::snprintf(line, sizeof line,
+                      "%-14s %7.3f %6.3f %7s %6.1f %5d %15s %17s %9.1f %9.1f\n",
+                      r.policy.c_str(), r.mean, r.stderr_, seed_se, r.median, r.failures, vs,
+                      share, r.decision_us_median, r.decision_us_p99);
         out << line;
     }
     return out.str();

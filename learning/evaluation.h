@@ -44,6 +44,7 @@ struct EvalSummary {
     double mean = 0, stderr_ = 0, median = 0;
     int failures = 0;                ///< failed episodes over all seeds
     std::vector<double> seed_means;  ///< mean cycles per seed
+    double seed_stderr = 0;          ///< standard error of the mean over seeds (seeds > 1)
     bool has_vs_mb = false;
     double vs_mb_mean_diff = 0, vs_mb_stderr = 0;  ///< policy - mb, paired by situation
     double vs_mb_faster = 0, vs_mb_equal = 0, vs_mb_slower = 0;  ///< shares in [0, 1]
