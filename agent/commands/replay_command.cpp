@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: MIT
+// `rc2d replay MATCH.rcg[.gz] [--rcl MATCH.rcl[.gz]] --skill intercept --policy NAME
+//  [--team l|r] [--report OUT]`: extracts the loose-ball situations of a recorded match, replays
+// them with one of our intercept policies, and with --rcl checks the physics model's one-step
+// prediction against the recorded commands and states (docs/replay.md).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "agent/subcommand.h"
+#include "replay/fidelity.h"
+#include "replay/report.h"
+#include "replay/situations.h"
+#include "replay/text_log.h"
+#ifdef RC2D_REPLAY_WITH_SKILLS
+#include "replay/skill_report.h"
+#endif
+
+namespace {
+
+struct ReplayArgs {
+    std::string rcg;
+    std::string rcl;
+    std::string skill;
+    std::string policy = "mb";
+    std::string team;
+    std::string report;
+    std::string action_set = "classic";
+    bool noise_free = false;
+    std::uint64_t seed = 1;
+    int max_cycles = 50;
+    int threads = 2;
+    double min_ball_speed = 0.1;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int runReplay(const ReplayArgs& a) {
+    using namespace rc2d::replay;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto game = readGameLog(a.rcg);
+    if (game.error) {
+        std::cerr << "rc2d replay: " << game.error->describe(a.rcg) << '\n';
+        if (game.value.frames.empty()) return 1;
+        std::cerr << "rc2d replay: continuing with the " << game.value.frames.size()
+                  << " frames read before that line\n";
+    }
+    ReportSource src;
+    src.rcg_path = a.rcg;
+    src.min_ball_speed = a.min_ball_speed;
+    ReadResult<TextLog> text;
+    if (!a.rcl.empty()) {
+        text = readTextLog(a.rcl);
+        if (text.error) {
+            std::cerr << "rc2d replay: " << text.error->describe(a.rcl) << '\n';
+            std::cerr << "rc2d replay: continuing with the " << text.value.cycles.size()
+                      << " cycles read before that line\n";
+        }
+        src.rcl_path = a.rcl;
+        src.rcl_player_lines = text.value.player_lines;
+    }
+    const double read_s = secondsSince(t0);
+    const rc2d::physics::Model model = modelFromLog(game.value);
+    ExtractionOptions eo;
+    eo.min_ball_speed = a.min_ball_speed;
+    const auto situations = extractSituations(game.value, eo);
+
+    std::ostringstream out;
+    writeReportHeader(out, game.value, src, situations);
+    if (!a.skill.empty()) {
+#ifdef RC2D_REPLAY_WITH_SKILLS
+        SkillReplayOptions so;
+        so.policy = a.policy;
+        if (a.team == "l") so.team = rc2d::physics::Side::Left;
+        if (a.team == "r") so.team = rc2d::physics::Side::Right;
+        so.action_set = a.action_set == "modern" ? rc2d::skills::ActionSet::Modern
+                                                 : rc2d::skills::ActionSet::Classic;
+        so.noise_free = a.noise_free;
+        so.seed = a.seed;
+        so.max_cycles = a.max_cycles;
+        so.threads = a.threads;
+        const auto ts = std::chrono::steady_clock::now();
+        const auto results = replaySkill(game.value, situations, model, so);
+        writeSkillSection(out, game.value, situations, results, so, secondsSince(ts));
+#else
+        std::cerr << "rc2d replay: this build has no skills/learning layer, --skill unavailable\n";
+        return 1;
+#endif
+    }
+    if (!a.rcl.empty()) {
+        const auto tf = std::chrono::steady_clock::now();
+        const FidelityReport fid = measureOneStepFidelity(game.value, text.value, model);
+        writeFidelitySection(out, fid);
+        std::cerr << "rc2d replay: fidelity check " << secondsSince(tf) << " s\n";
+    }
+    if (a.report.empty()) {
+        std::cout << out.str();
+    } else {
+        std::ofstream f(a.report);
+        if (!f) {
+            std::cerr << "rc2d replay: cannot write " << a.report << '\n';
+            return 1;
+        }
+        f << out.str();
+        // The summary tables go to stdout as well; the per-situation lines only to the file.
+        std::istringstream in(out.str());
+        std::string line;
+        bool per_situation = false;
+        while (std::getline(in, line)) {
+            if (line.rfind("### ", 0) == 0) per_situation = line == "### per situation";
+            if (!per_situation) std::cout << line << '\n';
+        }
+    }
+    std::cerr << "rc2d replay: " << game.value.frames.size() << " frames, " << situations.size()
+              << " situations; reading " << read_s << " s, total " << secondsSince(t0) << " s\n";
+    return 0;
+}
+
+std::function<int()> setupReplay(CLI::App& app) {
+    auto a = std::make_shared<ReplayArgs>();
+    app.add_option("match", a->rcg, "Game log MATCH.rcg or MATCH.rcg.gz (ULG4, ULG5, ULG6)")
+        ->required();
+    app.add_option("--rcl", a->rcl,
+                   "Text log MATCH.rcl[.gz]: adds the one-step physics fidelity check");
+    app.add_option("--skill", a->skill, "Skill to replay the situations with")
+        ->check(CLI::IsMember({"intercept"}));
+    app.add_option("--policy", a->policy, "Intercept policy spec (mb, omni, cmu, newton, learnt, ...)")
+        ->capture_default_str();
+    app.add_option("--team", a->team, "Replay only this team's players")
+        ->check(CLI::IsMember({"l", "r"}));
+    app.add_option("--report", a->report,
+                   "Write the full report (with per-situation lines) here; stdout gets the summary");
+    app.add_option("--action-set", a->action_set, "classic (turn, forward dash) or modern")
+        ->check(CLI::IsMember({"classic", "modern"}))
+        ->capture_default_str();
+    app.add_flag("--noise-free", a->noise_free,
+                 "Replay episodes without noise (default: the match's noisy parameters)");
+    app.add_option("--seed", a->seed, "Noise seed of the replayed episodes")->capture_default_str();
+    app.add_option("--max-cycles", a->max_cycles,
+                   "Episode limit (the benchmark uses 100; recorded phases are far shorter)")
+        ->capture_default_str();
+    app.add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
+        ->capture_default_str();
+    app.add_option("--min-ball-speed", a->min_ball_speed,
+                   "A loose-ball phase needs at least this ball speed at its start (m/cycle)")
+        ->capture_default_str();
+    return [a] { return runReplay(*a); };
+}
+
+const bool kRegistered = rc2d::agent::registerSubcommand(
+    {"replay",
+     "Replay a recorded match: loose-ball situations with an intercept policy, physics fidelity",
+     setupReplay});
+
+}  // namespace
