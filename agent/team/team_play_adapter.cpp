@@ -35,6 +35,17 @@ std::string defaultFormationPath() {
 
 Side sideOf(net::Side s) { return s == net::Side::Left ? Side::Left : Side::Right; }
 
+// The type the server gives a player at the first kick-off when no coach substitutes
+// (Stadium::assignPlayerTypes, model §7): the goalie (unum 1 here) the lowest id, then the
+// others in unum order, each id used once (pt_max 1). The belief does not carry other players'
+// types, so this is the best prior for teammates and opponents alike; -1 before kick-off.
+int autoAssignedType(const wm::WorldModel& wm, int unum) {
+    const auto& pp_types = wm.model().types;
+    if (unum < 1 || unum > 11 || pp_types.size() < 11) return -1;
+    if (wm.time() == 0 && wm.playMode() == net::PlayMode::BeforeKickOff) return -1;
+    return unum - 1;
+}
+
 std::unique_ptr<skills::InterceptPolicy> makePolicy(const std::string& spec_text) {
     if (spec_text.empty() || spec_text == "none") return nullptr;
     const auto spec = skills::parsePolicySpec(spec_text);
@@ -89,6 +100,7 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
         pv.pos = wm.toWorld(p.pos);
         pv.goalie = p.goalie;
         pv.age = std::max(0, wm.time() - p.time_seen);
+        pv.type_index = autoAssignedType(wm, p.unum);
         if (p.teammate) {
             if (p.unum == unum) continue;
             v.teammates.push_back(pv);
