@@ -22,17 +22,22 @@ protected:
         ASSERT_TRUE(g.ok());
         game_ = new GameLog(std::move(g.value));
         situations_ = new std::vector<LooseBallSituation>(extractSituations(*game_));
-        mb_ = new std::vector<SituationResult>(run("mb"));
+    }
+    /// mb with the default options, computed on first use (ctest runs each test alone).
+    static const std::vector<SituationResult>& mb() {
+        if (mb_ == nullptr) mb_ = new std::vector<SituationResult>(run("mb"));
+        return *mb_;
     }
     static void TearDownTestSuite() {
         delete game_;
         delete situations_;
         delete mb_;
     }
-    static std::vector<SituationResult> run(const std::string& policy, int threads = 1) {
+    static std::vector<SituationResult> run(const std::string& policy,
+                                            skills::ActionSet set = skills::ActionSet::Classic) {
         SkillReplayOptions o;
         o.policy = policy;
-        o.threads = threads;
+        o.action_set = set;
         return replaySkill(*game_, *situations_, modelFromLog(*game_), o);
     }
     static GameLog* game_;
@@ -44,25 +49,27 @@ std::vector<LooseBallSituation>* SkillReplayTest::situations_ = nullptr;
 std::vector<SituationResult>* SkillReplayTest::mb_ = nullptr;
 
 // Figures measured with `rc2d replay tests/data/replay/match_880_1110.rcg.gz --skill intercept
-// --policy NAME` (noisy environment, seed 1, classic action set, at most 50 cycles) when this
-// test was written (2026-12-12, skills at commit 6aad094).
+// --policy NAME [--action-set modern]` (noisy environment, seed 1, at most 50 cycles) when this
+// test was written (2026-12-12, build of commit c133c3b). mb uses the classic action set, omni
+// the modern one it is made for.
 // A policy may get faster; it must not get slower than these plus a rounding margin.
 struct Recorded {
     const char* policy;
+    skills::ActionSet set;
     double reacher_mean;  ///< "all" row, policy column
     double best_l;        ///< team best, left
     double best_r;        ///< team best, right
 };
 constexpr Recorded kRecorded[] = {
-    {"mb", 5.111, 4.370, 9.000},
-    {"omni", 6.889, 5.926, 9.259},
+    {"mb", skills::ActionSet::Classic, 5.111, 4.370, 9.000},
+    {"omni", skills::ActionSet::Modern, 5.259, 4.333, 9.296},
 };
 constexpr double kMargin = 0.01;
 
 TEST_F(SkillReplayTest, ShippedPoliciesAreNoSlowerThanRecorded) {
     for (const auto& rec : kRecorded) {
         SCOPED_TRACE(rec.policy);
-        const auto results = std::string(rec.policy) == "mb" ? *mb_ : run(rec.policy);
+        const auto results = std::string(rec.policy) == "mb" ? mb() : run(rec.policy, rec.set);
         const SkillSummary sum = summarizeSkill(*situations_, results);
         ASSERT_EQ(sum.all.n, 27);  // every reached situation has its first reacher replayed
         EXPECT_LE(sum.all.policy_mean, rec.reacher_mean + kMargin);
@@ -75,16 +82,16 @@ TEST_F(SkillReplayTest, ShippedPoliciesAreNoSlowerThanRecorded) {
 }
 
 TEST_F(SkillReplayTest, ResultsDoNotDependOnThreads) {
-    // mb_ ran on the default 2 threads; one thread must give the same episodes.
+    // mb() ran on the default 2 threads; one thread must give the same episodes.
     SkillReplayOptions o;
     o.policy = "mb";
     o.threads = 1;
     const auto one = replaySkill(*game_, *situations_, modelFromLog(*game_), o);
-    ASSERT_EQ(one.size(), mb_->size());
+    ASSERT_EQ(one.size(), mb().size());
     for (std::size_t i = 0; i < one.size(); ++i) {
-        ASSERT_EQ(one[i].attempts.size(), (*mb_)[i].attempts.size());
+        ASSERT_EQ(one[i].attempts.size(), mb()[i].attempts.size());
         for (std::size_t k = 0; k < one[i].attempts.size(); ++k) {
-            EXPECT_EQ(one[i].attempts[k].cycles, (*mb_)[i].attempts[k].cycles);
+            EXPECT_EQ(one[i].attempts[k].cycles, mb()[i].attempts[k].cycles);
         }
     }
 }
@@ -119,7 +126,7 @@ TEST_F(SkillReplayTest, PruningKeepsTheTeamBestExact) {
 TEST_F(SkillReplayTest, ReportLayoutIsStable) {
     SkillReplayOptions o;
     o.policy = "mb";
-    const auto& results = *mb_;
+    const auto& results = mb();
     std::ostringstream os;
     ReportSource src;
     src.rcg_path = "match.rcg.gz";
