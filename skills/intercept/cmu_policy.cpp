@@ -11,7 +11,11 @@ namespace rc2d::skills {
 using geom::Vec2;
 
 void CmuPolicy::ensureRunTable(const physics::Model& model, int type_index) {
-    if (run_model_ == &model && run_type_ == type_index && !run_.empty()) return;
+    const auto& type = model.types.at(static_cast<std::size_t>(type_index));
+    const RunKey key{type.dash_power_rate,     type.player_decay,          type.effort_max,
+                     type.player_speed_max,    model.server.max_dash_power,
+                     model.server.player_accel_max};
+    if (key == run_key_ && !run_.empty()) return;
     // A player of this type at rest, facing +x, far from the ball, dashing at full power.
     SimState s;
     s.self.type_index = type_index;
@@ -22,8 +26,7 @@ void CmuPolicy::ensureRunTable(const physics::Model& model, int type_index) {
         s.advance(model, physics::Dash{model.server.max_dash_power, 0.0}, rng);
         run_.push_back(s.self.pos.x);
     }
-    run_model_ = &model;
-    run_type_ = type_index;
+    run_key_ = key;
 }
 
 InterceptDecision CmuPolicy::decide(const InterceptContext& ctx) {

@@ -25,8 +25,14 @@ private:
     TurnTolerance tol_;
     std::vector<geom::Vec2> traj_;
     std::vector<double> run_;  // run_[n]: distance covered by n full dashes from rest, m
-    const physics::Model* run_model_ = nullptr;
-    int run_type_ = -1;
+    // What the table depends on; compared by value so a new model at a reused address or
+    // changed parameters rebuild it.
+    struct RunKey {
+        double dash_power_rate = -1, player_decay = -1, effort_max = -1, player_speed_max = -1;
+        double max_dash_power = -1, player_accel_max = -1;
+        bool operator==(const RunKey&) const = default;
+    };
+    RunKey run_key_;
 };
 
 }  // namespace rc2d::skills
