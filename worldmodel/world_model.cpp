@@ -84,6 +84,13 @@ physics::StepMode WorldModel::stepMode() const {
 
 void WorldModel::onCommandsSent(const physics::PlayerCommands& commands) {
     sent_ = commands;
+    if (sent_.turn_neck_deg) {
+        // Player::turn_neck: neck = clamp(neck + clamp(moment), minneckang, maxneckang).
+        const double m = std::clamp(*sent_.turn_neck_deg, model_.server.minneckmoment,
+                                    model_.server.maxneckmoment);
+        neck_lo_deg_ = std::clamp(neck_lo_deg_ + m, model_.server.minneckang, model_.server.maxneckang);
+        neck_hi_deg_ = std::clamp(neck_hi_deg_ + m, model_.server.minneckang, model_.server.maxneckang);
+    }
     if (const auto* mv = std::get_if<physics::Move>(&sent_.body)) {
         // Player::move acts on receipt (only in the modes that allow it; the caller checks).
         self_.pos = {mv->x, mv->y};
@@ -153,11 +160,20 @@ void WorldModel::onSenseBody(const net::SenseBody& sb) {
     time_ = sb.time;
     have_time_ = true;
 
-    // Neck: our own turn_necks are exact (Player::turn_neck has no noise); the sensor's
-    // truncated value only corrects a belief that disagrees with it.
+    // Neck: our own turn_necks are exact (Player::turn_neck has no noise) and sense_body gives
+    // trunc(neck); the interval consistent with both pins the neck down to the exact value.
     const double h = sb.head_angle_deg;
-    const double neck_deg = geom::radToDeg(self_.neck_rad);
-    if (std::trunc(neck_deg + (neck_deg >= 0 ? 1e-9 : -1e-9)) != h) self_.neck_rad = degToRad(untruncate(h));
+    const double obs_lo = h > 0.0 ? h : h - (h < 0.0 ? 1.0 : 1.0 - 1e-9);
+    const double obs_hi = h < 0.0 ? h : h + (h > 0.0 ? 1.0 : 1.0 - 1e-9);
+    const double lo = std::max(neck_lo_deg_, obs_lo), hi = std::min(neck_hi_deg_, obs_hi);
+    if (lo <= hi) {
+        neck_lo_deg_ = lo;
+        neck_hi_deg_ = hi;
+    } else {  // contradicts what we believed (e.g. a turn_neck that did not arrive)
+        neck_lo_deg_ = obs_lo;
+        neck_hi_deg_ = obs_hi;
+    }
+    self_.neck_rad = degToRad(0.5 * (neck_lo_deg_ + neck_hi_deg_));
     self_.stamina = sb.stamina;
     self_.effort = sb.effort;
     self_.view_width = sb.view_width;

@@ -134,6 +134,9 @@ private:
     bool kicked_ = false;
     // raw sense_body speed, kept so the velocity can be redone after a see fixes the head
     double sb_speed_ = 0.0, sb_speed_dir_deg_ = 0.0;
+    // The neck as an interval (deg) consistent with every truncated head_angle seen and our
+    // exact turn_necks since; the belief is its middle (exact from the start of a game).
+    double neck_lo_deg_ = 0.0, neck_hi_deg_ = 0.0;
     Vec2 pos_before_step_;
     bool moved_by_sensor_ = false;
 };
