@@ -83,6 +83,9 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     get(t, "algorithm", "random_dist_min", c.random_dist_min, origin);
     get(t, "algorithm", "random_dist_max", c.random_dist_max, origin);
     get(t, "algorithm", "max_train_cycles", c.max_train_cycles, origin);
+    get(t, "algorithm", "teacher", c.teacher, origin);
+    if (c.teacher != "none" && c.teacher != "mb")
+        throw std::runtime_error(origin + ": [algorithm] teacher must be none or mb");
     get(t, "schedule", "episodes", c.episodes, origin);
     get(t, "schedule", "episodes_per_iteration", c.episodes_per_iteration, origin);
     get(t, "schedule", "eval_every", c.eval_every, origin);

@@ -42,6 +42,9 @@ struct TrainConfig {
     int random_states = 0;          ///< fvi: extra states per iteration drawn broadly (below)
     double random_dist_min = 1.0;   ///< m, ball distance range of those states
     double random_dist_max = 25.0;
+    /// fvi: "none", or "mb": each buffered state also gets MB's realised cost-to-go as an upper
+    /// bound of its target (approximate policy iteration that starts from MB, never worse).
+    std::string teacher = "none";
     int max_train_cycles = 100;     ///< training episodes stop here (truncated: no MC target)
 
     // [schedule]

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -28,7 +29,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr char kBufferMagic[8] = {'R', 'C', '2', 'D', 'B', 'U', 'F', '1'};
+constexpr char kBufferMagic[8] = {'R', 'C', '2', 'D', 'B', 'U', 'F', '2'};
 
 std::string ckptName(int iteration, const char* ext) {
     char b[64];
@@ -112,19 +113,29 @@ CurvePoint curveFromJson(const json& j) {
     return p;
 }
 
-int mbCycles(const ph::Model& nf, const Situation& sit) {
+int mbRollout(const ph::Model& nf, skills::SimState s, int* turns) {
     skills::MbPolicy mb(skills::TurnTolerance{});
     skills::InterceptContext ctx;
     ctx.model = &nf;
-    skills::SimState s = simStateOfSituation(sit);
     ph::Rng rng(0);
+    int t = 0;
     for (int k = 0; k < kMaxEpisodeCycles; ++k) {
-        if (s.kickable(nf)) return k;
+        if (s.kickable(nf)) {
+            if (turns) *turns = t;
+            return k;
+        }
         ctx.self = s.self;
         ctx.ball = s.ball;
-        s.advance(nf, mb.decide(ctx).command, rng);
+        const auto cmd = mb.decide(ctx).command;
+        t += std::holds_alternative<ph::Turn>(cmd);
+        s.advance(nf, cmd, rng);
     }
+    if (turns) *turns = t;
     return kMaxEpisodeCycles;
+}
+
+int mbCycles(const ph::Model& nf, const Situation& sit) {
+    return mbRollout(nf, simStateOfSituation(sit), nullptr);
 }
 
 }  // namespace
@@ -220,6 +231,8 @@ void Trainer::loadCheckpoint() {
         BufferEntry e;
         e.s = getSim(r);
         e.ret = r.get<double>();
+        e.mb_cycles = r.get<double>();
+        e.mb_turns = r.get<double>();
         buffer_.push_back(e);
     }
     const auto nw = r.get<std::uint64_t>();
@@ -253,6 +266,8 @@ void Trainer::writeCheckpoint() {
     for (const auto& e : buffer_) {
         putSim(w, e.s);
         w.put<double>(e.ret);
+        w.put<double>(e.mb_cycles);
+        w.put<double>(e.mb_turns);
     }
     w.put<std::uint64_t>(sampler_->weakPool().size());
     for (std::size_t i = 0; i < sampler_->weakPool().size(); ++i) {
@@ -311,9 +326,15 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
             buffer_next_ = (buffer_next_ + 1) % buffer_.size();
         }
     };
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::size_t> added;  // slots written this iteration (teacher returns below)
+    auto pushAt = [&](const BufferEntry& e) {
+        added.push_back(buffer_.size() < cfg_.buffer_states ? buffer_.size() : buffer_next_);
+        push(e);
+    };
     for (const auto& ep : eps) {
         const auto g = ep.returns();
-        for (std::size_t k = 0; k < ep.visited.size(); ++k) push({ep.visited[k].state, g[k]});
+        for (std::size_t k = 0; k < ep.visited.size(); ++k) pushAt({ep.visited[k].state, g[k], inf, 0.0});
     }
     // Broad states (canonical, but the ball anywhere from near to far) so the backups reach
     // the terminal region before the policy does: no Monte Carlo target for them.
@@ -321,7 +342,17 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xB70ADULL,
                                      static_cast<std::uint64_t>(st_.iteration) * 1000003ULL + i));
         const Situation s = drawCanonicalSituation(rng, nf_, i, cfg_.random_dist_min, cfg_.random_dist_max);
-        push({simStateOfSituation(s), std::numeric_limits<double>::infinity()});
+        pushAt({simStateOfSituation(s), inf, inf, 0.0});
+    }
+    if (cfg_.teacher == "mb") {
+        // MB's realised cost-to-go: a fixed policy, so computed once per buffered state.
+        parallelFor(added.size(), cfg_.threads, [&](std::size_t j) {
+            auto& e = buffer_[added[j]];
+            int turns = 0;
+            const int c = mbRollout(nf_, e.s, &turns);
+            e.mb_cycles = c >= kMaxEpisodeCycles ? inf : c;
+            e.mb_turns = turns;
+        });
     }
     const std::size_t n = buffer_.size();
     Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 6);
@@ -334,9 +365,12 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         const auto& e = buffer_[i];
         const double backup = std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
                                          double(kMaxEpisodeCycles));
-        double t = backup;
-        if (cfg_.target == "mc" && std::isfinite(e.ret)) t = e.ret;
-        else if (cfg_.target == "min") t = std::min(backup, e.ret);
+        // mc: the best realised return known for this state (the learner's, and MB's with a
+        // teacher), falling back to the backup where none is known; min: also the backup.
+        double t = cfg_.target == "mc" ? e.ret : cfg_.target == "min" ? std::min(backup, e.ret) : backup;
+        if (std::isfinite(e.mb_cycles))  // shaped cost of MB's path: turns cost the factor
+            t = std::min(t, e.mb_cycles + (st_.turn_cost_factor - 1.0) * e.mb_turns);
+        if (!std::isfinite(t)) t = backup;
         const auto x = skills::encodeSim(e.s);
         const auto row = static_cast<Eigen::Index>(i);
         for (int c = 0; c < 6; ++c) X(row, c) = x[static_cast<std::size_t>(c)];

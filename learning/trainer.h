@@ -69,6 +69,8 @@ private:
     struct BufferEntry {
         skills::SimState s;
         double ret = 0.0;  ///< realised return when visited
+        double mb_cycles = 0.0;  ///< teacher = mb: MB's noise-free cycles from s (inf: none)
+        double mb_turns = 0.0;   ///< turns among them (for the shaped cost)
     };
     void startFresh();
     void loadCheckpoint();

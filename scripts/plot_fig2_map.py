@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Figure-2-style map: learnt minus MB cycles over the ball velocity (vbx, vby), player still,
 ball at d = 5 m straight ahead (alpha = 0), noise-free, classic action set.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Learning curves: held-out mean cycles vs training episodes for one or more runs.
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Start-situation distribution with and without active learning: histograms of the difficulty
 A, the ball speed and the ball distance of training starts, from JSONL files written by

@@ -19,6 +19,11 @@ namespace ph = rc2d::physics;
 void buildLearntActions(const ph::Model& model, const ph::PlayerState& self,
                         const LearntActionConfig& cfg, std::vector<LearntAction>& out) {
     out.clear();
+    // Dashes first: the lookahead keeps the first of equal Q values, and a tie between moving
+    // and turning is better broken towards moving (turning can always be done later).
+    for (double p : cfg.dash_powers) out.push_back({ph::Dash{p, 0.0}, 1.0, false});
+    if (cfg.action_set == ActionSet::Modern)
+        for (double d : cfg.dash_dirs_deg) out.push_back({ph::Dash{100.0, d}, 1.0, false});
     // Player::turn: achieved turn = moment / (1 + inertia_moment * |v|), moment clamped to
     // [minmoment, maxmoment]. Ask for whole multiples of turn_step_deg of achieved turn.
     const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
@@ -33,9 +38,6 @@ void buildLearntActions(const ph::Model& model, const ph::PlayerState& self,
             if (last) break;
         }
     }
-    for (double p : cfg.dash_powers) out.push_back({ph::Dash{p, 0.0}, 1.0, false});
-    if (cfg.action_set == ActionSet::Modern)
-        for (double d : cfg.dash_dirs_deg) out.push_back({ph::Dash{100.0, d}, 1.0, false});
     out.push_back({ph::NoCommand{}, 1.0, false});
 }
 

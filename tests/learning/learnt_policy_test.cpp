@@ -48,7 +48,7 @@ TEST(LearntActions, CountsFollowTheDiscretisation) {
     c.action_set = ActionSet::Classic;
     buildLearntActions(m, self, c, a);
     EXPECT_EQ(a.size(), 24U + 3U + 1U);
-    const auto* t = std::get_if<ph::Turn>(&a[0].command);
+    const auto* t = std::get_if<ph::Turn>(&a[3].command);  // after the 3 dashes
     ASSERT_NE(t, nullptr);
     EXPECT_NEAR(t->moment_deg, 5.0 * 3.0, 1e-12);  // moment = turn * (1 + I|v|)
 }
