@@ -53,6 +53,19 @@ int runEval(const EvalArgs& a) {
         if (a.policy == "all") {
             specs = skills::defaultComparisonSpecs();
             specs.push_back({"oracle", {}});
+            // The learnt policy (shipped model or --model) and the per-cycle arbiter join the
+            // table when a model loads; without one the table says so and goes on.
+            skills::PolicySpec learnt{"learnt", {}};
+            if (!a.model.empty()) learnt.options["model"] = a.model;
+            try {
+                (void)skills::makeInterceptPolicy(learnt);
+                specs.push_back(learnt);
+                skills::PolicySpec arbiter{"auto", learnt.options};
+                if (a.action_set == "modern") arbiter.options["base"] = "omni";
+                specs.push_back(arbiter);
+            } catch (const std::invalid_argument& e) {
+                std::cerr << "rc2d eval: no learnt row (" << e.what() << ")\n";
+            }
         } else {
             specs.push_back(skills::parsePolicySpec(a.policy));
             if (!a.model.empty()) specs.back().options["model"] = a.model;

@@ -111,14 +111,4 @@ std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std:
                                         std::move(la), std::move(lr), cfg, status);
 }
 
-namespace {
-
-// `auto[:base=mb|omni,model=FILE,horizon=N]` joins the factory (its object file is linked
-// wherever makeAutoPolicy is used, e.g. by the team play), like `learnt` does.
-const bool kRegistered = registerInterceptPolicy("auto", [](const PolicyOptions& options) {
-    return makeAutoPolicy(options);
-});
-
-}  // namespace
-
 }  // namespace rc2d::skills

@@ -4,7 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "skills/intercept/auto_policy.h"
 #include "skills/intercept/cmu_policy.h"
+#include "skills/intercept/learnt_policy.h"
 #include "skills/intercept/mb_policy.h"
 #include "skills/intercept/newton_policy.h"
 #include "skills/intercept/omni_policy.h"
@@ -128,7 +130,10 @@ std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const std::string& name,
             grid.theta_step_deg = number(name, it->first, it->second);
         return std::make_unique<OraclePolicy>(std::move(grid), std::move(seeds));
     }
-    // The learnt policy (skills/intercept/learnt_*) is added here or registers itself.
+    // learnt and auto are named here, not self-registered: a static registration in a static
+    // library is dropped by the linker from any binary that references nothing else in its file.
+    if (name == "learnt") return makeLearntPolicy(options);
+    if (name == "auto") return makeAutoPolicy(options);
     if (auto it = extraMakers().find(name); it != extraMakers().end()) return it->second(options);
     throw std::invalid_argument("unknown intercept policy '" + name + "'");
 }
@@ -138,13 +143,13 @@ std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const PolicySpec& spec) {
 }
 
 bool registerInterceptPolicy(const std::string& name, PolicyMaker maker) {
-    for (const auto& n : {"mb", "cmu", "newton", "omni", "oracle"})
+    for (const auto& n : {"mb", "cmu", "newton", "omni", "oracle", "learnt", "auto"})
         if (name == n) return false;
     return extraMakers().emplace(name, std::move(maker)).second;
 }
 
 std::vector<std::string> interceptPolicyNames() {
-    std::vector<std::string> names{"mb", "cmu", "newton", "omni", "oracle"};
+    std::vector<std::string> names{"mb", "cmu", "newton", "omni", "oracle", "learnt", "auto"};
     for (const auto& [n, m] : extraMakers()) names.push_back(n);
     return names;
 }

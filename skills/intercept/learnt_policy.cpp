@@ -173,11 +173,9 @@ InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
     return d;
 }
 
-namespace {
-
 // `learnt[:model=FILE]`: the shipped model when no file is given. A model that does not load is
 // a start-up error (std::invalid_argument, like every other bad policy spec).
-const bool kRegistered = registerInterceptPolicy("learnt", [](const PolicyOptions& options) {
+std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options) {
     std::string model = defaultLearntModelPath();
     for (const auto& [k, v] : options) {
         if (k == "model") model = v;
@@ -186,8 +184,6 @@ const bool kRegistered = registerInterceptPolicy("learnt", [](const PolicyOption
     auto p = LearntPolicy::fromFile(model);
     if (!p) throw std::invalid_argument("learnt: " + p.message());
     return std::unique_ptr<InterceptPolicy>(std::move(p.value()));
-});
-
-}  // namespace
+}
 
 }  // namespace rc2d::skills

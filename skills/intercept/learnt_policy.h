@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <map>
+
 #include <array>
 #include <memory>
 #include <string>
@@ -64,6 +66,10 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
 /// The shipped model (models/learnt_intercept.rc2dv): $RC2D_LEARNT_MODEL if set, else the
 /// file below the current directory if it exists, else the one in the source tree.
 std::string defaultLearntModelPath();
+
+/// The factory's maker of `learnt[:model=FILE]`; throws std::invalid_argument when the model
+/// does not load or an option is unknown (start-up only).
+std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options);
 
 /// The `learnt` InterceptPolicy: greedy one-step lookahead through the physics model over a
 /// learnt value function V (expected cycles to interception).
