@@ -3,7 +3,7 @@
 # extraction, the one-step physics fidelity check, and (when the skills and learning layers
 # exist) the replay of recorded situations with an intercept policy.
 file(GLOB RC2D_REPLAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(RC2D_REPLAY_LINK rc2d::physics rc2d::params ZLIB::ZLIB fmt::fmt)
+set(RC2D_REPLAY_LINK rc2d::physics rc2d::params rc2d::protocol ZLIB::ZLIB fmt::fmt)
 if(TARGET rc2d::skills AND TARGET rc2d::learning)
   list(APPEND RC2D_REPLAY_LINK rc2d::skills rc2d::learning Threads::Threads)
   set(RC2D_REPLAY_WITH_SKILLS ON)

@@ -76,7 +76,7 @@ struct BallFrame {
 struct Frame {
     int time = 0;
     int stoppage = 0;  ///< index among the shows of the same time (0 = the step that reached it)
-    PlayMode mode = PlayMode::Null;
+    PlayMode mode = PlayMode::Unknown;
     int score_l = 0;
     int score_r = 0;
     BallFrame ball;

@@ -244,7 +244,7 @@ ReadResult<GameLog> readGameLog(const std::string& path) {
         return result;
     }
     log.version = line[3] - '0';
-    PlayMode mode = PlayMode::Null;
+    PlayMode mode = PlayMode::Unknown;
     int score_l = 0, score_r = 0;
     while (src.next(line)) {
         if (line.empty()) continue;
