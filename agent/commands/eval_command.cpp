@@ -4,6 +4,8 @@
 // failures, the paired difference to mb and the decision time per cycle.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +14,7 @@
 #include "agent/subcommand.h"
 #include "learning/evaluation.h"
 #include "learning/situations.h"
+#include "skills/intercept/learnt_policy.h"
 
 namespace {
 
@@ -56,7 +59,14 @@ int runEval(const EvalArgs& a) {
             // The learnt policy (shipped model or --model) and the per-cycle arbiter join the
             // table when a model loads; without one the table says so and goes on.
             skills::PolicySpec learnt{"learnt", {}};
-            if (!a.model.empty()) learnt.options["model"] = a.model;
+            if (!a.model.empty()) {
+                learnt.options["model"] = a.model;
+            } else if (a.action_set == "modern") {
+                // The shipped modern-trained model sits beside the classic one.
+                const auto modern = std::filesystem::path(skills::defaultLearntModelPath())
+                                        .replace_filename("learnt_intercept_modern.rc2dv");
+                if (std::filesystem::exists(modern)) learnt.options["model"] = modern.string();
+            }
             try {
                 (void)skills::makeInterceptPolicy(learnt);
                 specs.push_back(learnt);
