@@ -6,7 +6,7 @@
 # line is collected: (error ...) replies, warnings, unparsable messages, commands missing from
 # sense_body's counters, late decisions (real-time: > 80 ms after sense_body).
 # Usage: scripts/full_half_check.sh [--synch] [--teams 1|2] [--port P] [--out DIR]
-# Needs RCSSSERVER (default /work/rcss/install/bin/rcssserver) and build/bin/rc2d (or $RC2D_BIN).
+# Needs rcssserver on PATH (or RCSSSERVER=/path/to/rcssserver) and build/bin/rc2d (or $RC2D_BIN).
 set -euo pipefail
 SYNCH=false
 TEAMS=1
@@ -22,7 +22,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 HERE=$(cd "$(dirname "$0")/.." && pwd)
-SERVER=${RCSSSERVER:-/work/rcss/install/bin/rcssserver}
+SERVER=${RCSSSERVER:-$(command -v rcssserver || true)}
+if [ -z "$SERVER" ] || [ ! -x "$SERVER" ]; then
+  echo "$0: no rcssserver (set RCSSSERVER or put it on PATH)" >&2; exit 2
+fi
 export RC2D_BIN=${RC2D_BIN:-$HERE/build/bin/rc2d}
 OUT=${OUT:-$(mktemp -d /tmp/rc2d-half-XXXX)}
 mkdir -p "$OUT"
