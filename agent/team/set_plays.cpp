@@ -118,6 +118,22 @@ TeamAction setPlayDecision(const Cycle& c) {
                     "setplay_defend");
 }
 
+// The shoot-out taker: the field player nearest the ball (by distance: the ball sits on the
+// penalty spot, so no reach race is needed); ties go to the lower number.
+int penaltyTakerUnum(const TeamView& v) {
+    int taker = v.self.unum;
+    double best = (v.self.pos - v.ball.pos).norm();
+    for (const auto& p : v.teammates) {
+        if (p.goalie) continue;
+        const double d = (p.pos - v.ball.pos).norm();
+        if (d < best - 1e-9 || (std::abs(d - best) < 1e-9 && p.unum < taker)) {
+            best = d;
+            taker = p.unum;
+        }
+    }
+    return taker;
+}
+
 TeamAction penaltyDecision(const Cycle& c) {
     const auto& v = c.v;
     const PlayMode m = v.mode.mode;
@@ -155,17 +171,7 @@ TeamAction penaltyDecision(const Cycle& c) {
         return position(c, line, "penalty_goalie_line");
     }
     if (ours && active) {
-        int taker = v.self.unum;
-        double best = (v.self.pos - v.ball.pos).norm();
-        for (const auto& p : v.teammates) {
-            if (p.goalie) continue;
-            const double d = (p.pos - v.ball.pos).norm();
-            if (d < best - 1e-9 || (std::abs(d - best) < 1e-9 && p.unum < taker)) {
-                best = d;
-                taker = p.unum;
-            }
-        }
-        if (taker == v.self.unum) {
+        if (penaltyTakerUnum(v) == v.self.unum) {
             if (c.kickable) {
                 KickOptions o = kickOptions(c);
                 o.goal_x = goal_x;
@@ -197,17 +203,7 @@ TeamAction penaltyDecision(const Cycle& c) {
         }
     }
     if (ours && m == PlayMode::PenaltySetup) {
-        int taker = v.self.unum;
-        double best = (v.self.pos - v.ball.pos).norm();
-        for (const auto& p : v.teammates) {
-            if (p.goalie) continue;
-            const double d = (p.pos - v.ball.pos).norm();
-            if (d < best - 1e-9 || (std::abs(d - best) < 1e-9 && p.unum < taker)) {
-                best = d;
-                taker = p.unum;
-            }
-        }
-        if (taker == v.self.unum) {
+        if (penaltyTakerUnum(v) == v.self.unum) {
             // Stand just behind the ball, facing the goal (within the 2 m the referee wants).
             const double sgn = goal_x > 0 ? 1.0 : -1.0;
             return position(c, v.ball.pos - Vec2{sgn * 0.8, 0.0}, "penalty_setup_taker");
