@@ -45,11 +45,8 @@ while getopts "sp:o:l:r:L:R:H:x" opt; do
 done
 shift $((OPTIND - 1))
 
-server="${RCSSSERVER:-$(command -v rcssserver || true)}"
-if [[ -z "$server" || ! -x "$server" ]]; then
-  echo "match.sh: no rcssserver (set RCSSSERVER or put it on PATH)" >&2
-  exit 2
-fi
+. "$(dirname "$0")/lib/find_rcssserver.sh"
+server=$RCSSSERVER_BIN
 [[ "$lname" == "$rname" ]] && { echo "match.sh: the two teams need different names" >&2; exit 2; }
 for s in "$left" "$right"; do
   [[ -x "$s" ]] || { echo "match.sh: team start script '$s' is not executable" >&2; exit 2; }

@@ -21,10 +21,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 HERE=$(cd "$(dirname "$0")/.." && pwd)
-SERVER=${RCSSSERVER:-$(command -v rcssserver || true)}
-if [ -z "$SERVER" ] || [ ! -x "$SERVER" ]; then
-  echo "$0: no rcssserver (set RCSSSERVER or put it on PATH)" >&2; exit 2
-fi
+. "$HERE/scripts/lib/find_rcssserver.sh"
+SERVER=$RCSSSERVER_BIN
 export RC2D_BIN=${RC2D_BIN:-$HERE/build/bin/rc2d}
 OUT=${OUT:-$(mktemp -d /tmp/rc2d-acc-XXXX)}
 for VIEW in $VIEWS; do
