@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "learning/valuefn/baselined_value.h"
 #include "learning/valuefn/case_base_value.h"
 #include "learning/valuefn/grid_value.h"
 #include "learning/valuefn/mlp_value.h"
@@ -72,6 +73,9 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     get(t, "value", "initial_value", c.initial_value, origin);
     get(t, "value", "output_offset", c.mlp_offset, origin);
     get(t, "value", "output_scale", c.mlp_scale, origin);
+    get(t, "value", "baseline", c.value_baseline, origin);
+    if (c.value_baseline != "none" && c.value_baseline != "kinematic")
+        throw std::runtime_error(origin + ": [value] baseline must be none or kinematic");
     get(t, "algorithm", "kind", c.algorithm, origin);
     get(t, "algorithm", "target", c.target, origin);
     get(t, "algorithm", "td_rate", c.td_rate, origin);
@@ -99,6 +103,9 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     get(t, "actions", "turn_step_deg", c.actions.turn_step_deg, origin);
     get(t, "actions", "dash_powers", c.actions.dash_powers, origin);
     get(t, "actions", "dash_dirs_deg", c.actions.dash_dirs_deg, origin);
+    get(t, "actions", "aimed_turns", c.actions.aimed_turns, origin);
+    if (c.actions.aimed_turns < 0 || c.actions.aimed_turns > 100)
+        throw std::runtime_error(origin + ": [actions] aimed_turns must be in 0..100");
     get(t, "shaping", "enabled", c.shaping, origin);
     get(t, "shaping", "growth", c.shaping_growth, origin);
     get(t, "shaping", "max_factor", c.shaping_max, origin);
@@ -109,7 +116,14 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     get(t, "weak", "jitter", c.sampler.weak_jitter, origin);
     if (c.value_kind != "grid" && c.value_kind != "casebase" && c.value_kind != "mlp")
         throw std::runtime_error(origin + ": [value] kind must be grid, casebase or mlp");
-    if (c.algorithm != "td1" && c.algorithm != "fvi")
+    if (c.value_baseline == "kinematic" && c.value_kind != "mlp")
+        throw std::runtime_error(origin + ": [value] baseline = \"kinematic\" needs kind = \"mlp\" (a 9-input residual)");
+    get(t, "algorithm", "successor_samples", c.successor_samples, origin);
+    get(t, "algorithm", "first_epochs", c.first_epochs, origin);
+    if (c.successor_samples < 0 || c.successor_samples > 16)
+        throw std::runtime_error(origin + ": [algorithm] successor_samples must be in 0..16");
+    if (c.algorithm == "api") c.teacher = "mb";  // policy iteration starts from MB by definition
+    if (c.algorithm != "td1" && c.algorithm != "fvi" && c.algorithm != "api")
         throw std::runtime_error(origin + ": [algorithm] kind must be td1 or fvi");
     if (c.target != "backup" && c.target != "mc" && c.target != "min")
         throw std::runtime_error(origin + ": [algorithm] target must be backup, mc or min");
@@ -126,7 +140,9 @@ TrainConfig loadTrainConfig(const std::string& path) {
     return parseTrainConfig(ss.str(), path);
 }
 
-std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c) {
+namespace {
+
+std::unique_ptr<valuefn::ValueFunction> makeApproximator(const TrainConfig& c) {
     if (c.value_kind == "grid") {
         if (c.grid_nodes.size() != 6) throw std::runtime_error("grid_nodes needs 6 entries");
         return std::make_unique<valuefn::GridValue>(
@@ -138,11 +154,22 @@ std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c) 
         return std::make_unique<valuefn::CaseBaseValue>(valuefn::CaseBaseValue::Config{
             .dim = 6, .capacity = c.cb_capacity, .k = c.cb_k, .merge_radius = c.cb_merge_radius,
             .initial_value = c.initial_value});
-    if (c.mlp_layers.empty() || c.mlp_layers.front() != 6)
-        throw std::runtime_error("mlp layers must start with 6 inputs");
+    const int inputs = c.value_baseline == "kinematic" ? valuefn::BaselinedValue::kResidualDim : 6;
+    if (c.mlp_layers.empty() || c.mlp_layers.front() != inputs)
+        throw std::runtime_error("mlp layers must start with " + std::to_string(inputs) +
+                                 " inputs" + (inputs == 6 ? "" : " (6-D state + kinematic features)"));
     return std::make_unique<valuefn::MlpValue>(valuefn::MlpValue::Config{
         .layers = c.mlp_layers, .output_offset = c.mlp_offset, .output_scale = c.mlp_scale,
         .seed = c.seed});
+}
+
+}  // namespace
+
+std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c, const physics::Model& model) {
+    auto v = makeApproximator(c);
+    if (c.value_baseline == "kinematic")
+        return std::make_unique<valuefn::BaselinedValue>(skills::kinematicParamsOf(model), std::move(v));
+    return v;
 }
 
 }  // namespace rc2d::learn

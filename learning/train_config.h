@@ -30,9 +30,17 @@ struct TrainConfig {
     double cb_merge_radius = 0.02;
     double initial_value = 0.0;  ///< grid / case base start value (0 = optimistic exploration)
     double mlp_offset = 10.0, mlp_scale = 10.0;
+    /// "none", or "kinematic": V = kinematicCycles + the approximator as a learnt residual.
+    std::string value_baseline = "none";
 
     // [algorithm]
-    std::string algorithm = "fvi";  ///< td1 | fvi
+    /// td1 | fvi | api. api = approximate policy iteration from MB: iteration 0 follows MB
+    /// (with epsilon exploration), later iterations the greedy policy over V; every visited
+    /// state's target is the better of its realised return and MB's cost-to-go from it
+    /// (Monte Carlo, no bootstrapping), and successor_samples random-action successors per
+    /// visited state are labelled with MB's cost-to-go so the lookahead's candidates are in
+    /// the training data. The data accumulates in the buffer and V is refitted in batch.
+    std::string algorithm = "fvi";
     std::string target = "min";     ///< fvi targets: backup | mc | min
     double td_rate = 0.1;           ///< td1 step size; <= 0 = sample averaging
     int td_batch = 32;              ///< td1: episodes run in parallel between updates
@@ -46,6 +54,8 @@ struct TrainConfig {
     /// bound of its target (approximate policy iteration that starts from MB, never worse).
     std::string teacher = "none";
     int max_train_cycles = 100;     ///< training episodes stop here (truncated: no MC target)
+    int successor_samples = 2;      ///< api: random-action successors per visited state
+    int first_epochs = 0;           ///< api/fvi: RPROP epochs of the first fit (0: fit_epochs)
 
     // [schedule]
     std::int64_t episodes = 10000;
@@ -75,7 +85,8 @@ TrainConfig loadTrainConfig(const std::string& path);
 /// Same, from text (tests).
 TrainConfig parseTrainConfig(const std::string& text, const std::string& origin);
 
-/// A fresh value function as the config describes it.
-std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c);
+/// A fresh value function as the config describes it (with baseline = "kinematic", wrapped in
+/// a BaselinedValue whose constants come from `model`).
+std::unique_ptr<valuefn::ValueFunction> makeValueFunction(const TrainConfig& c, const physics::Model& model);
 
 }  // namespace rc2d::learn

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <limits>
 #include <thread>
+#include <variant>
 
 #include "learning/situations.h"
+#include "skills/intercept/mb_policy.h"
 
 namespace rc2d::learn {
 
@@ -60,6 +62,46 @@ TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& nois
         const auto& a = actions[static_cast<std::size_t>(best)];
         ep.visited.push_back({s, a.cost});
         s.advance(model, a.command, rng);
+    }
+    ep.cycles = kMaxEpisodeCycles;
+    ep.success = false;
+    return ep;
+}
+
+TrainingEpisode runTeacherEpisode(const ph::Model& model, const ph::Model& noise_free,
+                                  const skills::SimState& start, const skills::LearntActionConfig& cfg,
+                                  double epsilon, ph::Rng& rng, int max_cycles) {
+    TrainingEpisode ep;
+    std::vector<skills::LearntAction> actions;
+    skills::MbPolicy mb(skills::TurnTolerance{});
+    skills::InterceptContext ctx;
+    ctx.model = &noise_free;
+    skills::SimState s = start;
+    for (int k = 0; k <= kMaxEpisodeCycles; ++k) {
+        if (s.kickable(model)) {
+            ep.cycles = k;
+            ep.success = true;
+            return ep;
+        }
+        if (k == kMaxEpisodeCycles) break;
+        if (k >= max_cycles) {
+            ep.cycles = kMaxEpisodeCycles;
+            ep.truncated = true;
+            return ep;
+        }
+        ph::BodyCommand cmd;
+        if (epsilon > 0.0 && rng.bernoulli(epsilon)) {
+            skills::buildLearntActions(noise_free, s, cfg, actions);
+            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
+            cmd = actions[static_cast<std::size_t>(pick(rng.engine()))].command;
+        } else {
+            ctx.self = s.self;
+            ctx.ball = s.ball;
+            cmd = mb.decide(ctx).command;
+        }
+        const bool turn = std::holds_alternative<ph::Turn>(cmd);
+        ep.visited.push_back({s, turn ? cfg.turn_cost_factor : 1.0});
+        s.advance(model, cmd, rng);
     }
     ep.cycles = kMaxEpisodeCycles;
     ep.success = false;

@@ -41,6 +41,13 @@ TrainingEpisode runTrainingEpisode(const physics::Model& model, const physics::M
                                    const skills::LearntActionConfig& cfg, double epsilon,
                                    physics::Rng& rng, int max_cycles = kMaxEpisodeCycles);
 
+/// Runs MB (the paper's Algorithm 1) from `start`, an action from cfg's set taken uniformly at
+/// random instead with probability epsilon; recorded like runTrainingEpisode (cost 1 per cycle,
+/// turns cost cfg.turn_cost_factor).
+TrainingEpisode runTeacherEpisode(const physics::Model& model, const physics::Model& noise_free,
+                                  const skills::SimState& start, const skills::LearntActionConfig& cfg,
+                                  double epsilon, physics::Rng& rng, int max_cycles = kMaxEpisodeCycles);
+
 /// Length of a greedy episode only (no recording), benchmark convention.
 int greedyEpisodeCycles(const physics::Model& model, const physics::Model& noise_free,
                         const skills::SimState& start, const valuefn::ValueFunction& v,

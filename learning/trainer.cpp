@@ -179,7 +179,7 @@ void Trainer::startFresh() {
     fs::create_directories(opt_.out_dir);
     if (fs::exists(fs::path(opt_.out_dir) / "state.json"))
         throw std::runtime_error(opt_.out_dir + " already holds a run; pass --resume to continue it");
-    v_ = makeValueFunction(cfg_);
+    v_ = makeValueFunction(cfg_, nf_);
     st_ = TrainState{};
     writeTextAtomic((fs::path(opt_.out_dir) / "config.toml").string(), cfg_.source_text);
 }
@@ -332,9 +332,28 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         added.push_back(buffer_.size() < cfg_.buffer_states ? buffer_.size() : buffer_next_);
         push(e);
     };
+    const bool api = cfg_.algorithm == "api";
+    skills::LearntActionConfig a = cfg_.actions;
+    a.turn_cost_factor = st_.turn_cost_factor;
+    std::uint64_t visit = 0;
     for (const auto& ep : eps) {
         const auto g = ep.returns();
-        for (std::size_t k = 0; k < ep.visited.size(); ++k) pushAt({ep.visited[k].state, g[k], inf, 0.0});
+        for (std::size_t k = 0; k < ep.visited.size(); ++k, ++visit) {
+            const auto& s = ep.visited[k].state;
+            pushAt({s, g[k], inf, 0.0});
+            if (!api) continue;
+            // The states the lookahead will compare: successors of random candidate actions.
+            std::vector<skills::LearntAction> actions;
+            skills::buildLearntActions(nf_, s, a, actions);
+            ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5CCE55ULL,
+                                         static_cast<std::uint64_t>(st_.iteration) * 100000007ULL + visit));
+            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
+            for (int j = 0; j < cfg_.successor_samples; ++j) {
+                skills::SimState n = s;
+                n.advance(nf_, actions[static_cast<std::size_t>(pick(rng.engine()))].command, rng);
+                if (!n.kickable(nf_)) pushAt({n, inf, inf, 0.0});
+            }
+        }
     }
     // Broad states (canonical, but the ball anywhere from near to far) so the backups reach
     // the terminal region before the policy does: no Monte Carlo target for them.
@@ -357,17 +376,16 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     const std::size_t n = buffer_.size();
     Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 6);
     Eigen::VectorXd y(static_cast<Eigen::Index>(n));
-    skills::LearntActionConfig a = cfg_.actions;
-    a.turn_cost_factor = st_.turn_cost_factor;
-    std::vector<std::vector<skills::LearntAction>> scratch(static_cast<std::size_t>(std::max(1, cfg_.threads)));
     parallelFor(n, cfg_.threads, [&](std::size_t i) {
         std::vector<skills::LearntAction> actions;
         const auto& e = buffer_[i];
-        const double backup = std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
-                                         double(kMaxEpisodeCycles));
+        // api does not bootstrap: a state nobody reached the ball from costs the limit.
+        const double backup = api ? double(kMaxEpisodeCycles)
+                                  : std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
+                                               double(kMaxEpisodeCycles));
         // mc: the best realised return known for this state (the learner's, and MB's with a
         // teacher), falling back to the backup where none is known; min: also the backup.
-        double t = cfg_.target == "mc" ? e.ret : cfg_.target == "min" ? std::min(backup, e.ret) : backup;
+        double t = cfg_.target == "mc" || api ? e.ret : cfg_.target == "min" ? std::min(backup, e.ret) : backup;
         if (std::isfinite(e.mb_cycles))  // shaped cost of MB's path: turns cost the factor
             t = std::min(t, e.mb_cycles + (st_.turn_cost_factor - 1.0) * e.mb_turns);
         if (!std::isfinite(t)) t = backup;
@@ -377,7 +395,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         y(row) = t;
     });
     valuefn::FitOptions fo;
-    fo.epochs = cfg_.fit_epochs;
+    fo.epochs = st_.iteration == 0 && cfg_.first_epochs > 0 ? cfg_.first_epochs : cfg_.fit_epochs;
     fo.threads = cfg_.threads;
     fo.rate = cfg_.td_rate;
     return v_->fit(X, y, fo).final_mse;
@@ -436,8 +454,11 @@ void Trainer::iterate() {
         parallelFor(eps.size(), cfg_.threads, [&](std::size_t i) {
             const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
             ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
-            eps[i] = runTrainingEpisode(model_, nf_, simStateOfSituation(starts[b0 + i]), *v_, a,
-                                        cfg_.epsilon, rng, cfg_.max_train_cycles);
+            const auto start = simStateOfSituation(starts[b0 + i]);
+            eps[i] = cfg_.algorithm == "api" && st_.iteration == 0
+                         ? runTeacherEpisode(model_, nf_, start, a, cfg_.epsilon, rng, cfg_.max_train_cycles)
+                         : runTrainingEpisode(model_, nf_, start, *v_, a, cfg_.epsilon, rng,
+                                              cfg_.max_train_cycles);
         });
         return eps;
     };

@@ -71,6 +71,18 @@ public:
         pos_ += n * sizeof(double);
         return v;
     }
+    /// A reader over the next n bytes (for nested payloads), which this reader skips; a failed
+    /// empty reader when fewer remain.
+    ByteReader take(std::uint64_t n) {
+        if (!need(n)) {
+            ByteReader bad(data_, 0);
+            bad.failed_ = true;
+            return bad;
+        }
+        ByteReader sub(data_ + pos_, n);
+        pos_ += n;
+        return sub;
+    }
     bool failed() const { return failed_; }
     bool atEnd() const { return pos_ == size_; }
     std::size_t position() const { return pos_; }

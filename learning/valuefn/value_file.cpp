@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "learning/valuefn/baselined_value.h"
 #include "learning/valuefn/case_base_value.h"
 #include "learning/valuefn/grid_value.h"
 #include "learning/valuefn/mlp_value.h"
@@ -74,24 +75,31 @@ Result<LoadedValue> decodeValue(const std::vector<std::uint8_t>& bytes) {
     const std::uint32_t computed = crc32Of(bytes.data(), pstart + psize);
     if (stored != computed) return R::error("checksum mismatch: file is corrupted");
     ByteReader pr(bytes.data() + pstart, psize);
+    auto value = decodePayload(kind, pr, psize);
+    if (!value) return R::error(value.message());
     LoadedValue out;
     out.metadata = metadata;
-    std::string err;
-    if (kind == "grid") {
-        auto g = GridValue::fromPayload(pr);
-        if (g) out.value = std::move(g.value()); else err = g.message();
-    } else if (kind == "casebase") {
-        auto c = CaseBaseValue::fromPayload(pr);
-        if (c) out.value = std::move(c.value()); else err = c.message();
-    } else if (kind == "mlp") {
-        auto m = MlpValue::fromPayload(pr);
-        if (m) out.value = std::move(m.value()); else err = m.message();
-    } else {
-        return R::error("unknown value function kind '" + kind + "'");
-    }
-    if (!err.empty()) return R::error(err);
-    if (!pr.atEnd()) return R::error(kind + ": payload has unread bytes");
+    out.value = std::move(value.value());
     return R(std::move(out));
+}
+
+Result<std::unique_ptr<ValueFunction>> decodePayload(const std::string& kind, ByteReader& r,
+                                                     std::uint64_t size) {
+    using R = Result<std::unique_ptr<ValueFunction>>;
+    ByteReader pr = r.take(size);
+    if (pr.failed()) return R::error(kind + ": truncated payload");
+    auto lift = [](auto res) -> R {
+        if (!res) return R::error(res.message());
+        return R(std::unique_ptr<ValueFunction>(std::move(res.value())));
+    };
+    R out = R::error("unknown value function kind '" + kind + "'");
+    if (kind == "grid") out = lift(GridValue::fromPayload(pr));
+    else if (kind == "casebase") out = lift(CaseBaseValue::fromPayload(pr));
+    else if (kind == "mlp") out = lift(MlpValue::fromPayload(pr));
+    else if (kind == "baselined") out = lift(BaselinedValue::fromPayload(pr));
+    else return out;
+    if (out && !pr.atEnd()) return R::error(kind + ": payload has unread bytes");
+    return out;
 }
 
 std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {

@@ -25,6 +25,11 @@ struct LoadedValue {
     std::string metadata;
 };
 
+/// The value function of `kind` whose payload is the next `size` bytes of r (all of them must
+/// be consumed); nested payloads (BaselinedValue's residual) come through here too.
+Result<std::unique_ptr<ValueFunction>> decodePayload(const std::string& kind, ByteReader& r,
+                                                     std::uint64_t size);
+
 /// Serialises f with metadata into the file format (in memory).
 std::vector<std::uint8_t> encodeValue(const ValueFunction& f, const std::string& metadata);
 /// Parses bytes written by encodeValue.

@@ -7,18 +7,49 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "learning/episode.h"
 #include "learning/valuefn/value_file.h"
 #include "skills/intercept/intercept_factory.h"
+#include "worldmodel/physics/control.h"
 
 namespace rc2d::skills {
 
 namespace ph = rc2d::physics;
 
-void buildLearntActions(const ph::Model& model, const ph::PlayerState& self,
+namespace {
+
+/// Appends the aimed turns of LearntActionConfig::aimed_turns. The ball's noise-free position
+/// t cycles ahead is pos + vel * (1 - decay^t) / (1 - decay) (no collision: the player is not
+/// stepped here).
+void addAimedTurns(const ph::Model& model, const SimState& s, const LearntActionConfig& cfg,
+                   std::vector<LearntAction>& out) {
+    if (cfg.aimed_turns <= 0) return;
+    const double decay = model.server.ball_decay;
+    const std::size_t first = out.size();
+    double sum = 0.0, pow_t = 1.0;  // sum = 1 + decay + ... + decay^(t-1)
+    for (int t = 1; t <= cfg.aimed_turns; ++t) {
+        sum += pow_t;
+        pow_t *= decay;
+        const geom::Vec2 target = s.ball.pos + s.ball.vel * sum;
+        const geom::Vec2 to = target - s.self.pos;
+        if (to.norm() < 1e-9) continue;
+        const double err = geom::normalizeRad(to.angleRad() - s.self.body_rad);
+        const double moment = ph::turnMomentDegFor(model, s.self, err);
+        bool duplicate = std::abs(moment) < 0.25;  // no turn at all: that is NoCommand
+        for (std::size_t i = first; i < out.size() && !duplicate; ++i)
+            duplicate = std::abs(std::get<ph::Turn>(out[i].command).moment_deg - moment) < 0.25;
+        if (!duplicate) out.push_back({ph::Turn{moment}, cfg.turn_cost_factor, true});
+    }
+}
+
+}  // namespace
+
+void buildLearntActions(const ph::Model& model, const SimState& s,
                         const LearntActionConfig& cfg, std::vector<LearntAction>& out) {
     out.clear();
+    const ph::PlayerState& self = s.self;
     // Dashes first: the lookahead keeps the first of equal Q values, and a tie between moving
     // and turning is better broken towards moving (turning can always be done later).
     for (double p : cfg.dash_powers) out.push_back({ph::Dash{p, 0.0}, 1.0, false});
@@ -38,7 +69,21 @@ void buildLearntActions(const ph::Model& model, const ph::PlayerState& self,
             if (last) break;
         }
     }
+    addAimedTurns(model, s, cfg, out);
     out.push_back({ph::NoCommand{}, 1.0, false});
+}
+
+valuefn::KinematicParams kinematicParamsOf(const ph::Model& model, int type_index) {
+    ph::PlayerState self;
+    self.type_index = type_index >= 0 && static_cast<std::size_t>(type_index) < model.types.size() ? type_index : 0;
+    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    valuefn::KinematicParams p;
+    p.ball_decay = model.server.ball_decay;
+    p.player_decay = type.player_decay;
+    p.dash_accel_max = ph::maxDashAccel(model, self);
+    p.player_speed_max = type.player_speed_max;
+    p.kickable_area = kickableArea(model, self);
+    return p;
 }
 
 std::array<double, 6> encodeSim(const SimState& s) {
@@ -55,7 +100,7 @@ double successorValue(const ph::Model& model, const SimState& next, const valuef
 double greedyLookahead(const ph::Model& noise_free, const SimState& s,
                        const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
                        std::vector<LearntAction>& actions, int* best_index) {
-    buildLearntActions(noise_free, s.self, cfg, actions);
+    buildLearntActions(noise_free, s, cfg, actions);
     ph::Rng rng(0);  // the model is noise-free: never drawn from
     double best = std::numeric_limits<double>::infinity();
     int arg = 0;
@@ -83,6 +128,7 @@ std::string learntMetadata(const LearntActionConfig& cfg, const std::string& not
     s << "\ndash_dirs_deg";
     for (double d : cfg.dash_dirs_deg) s << " " << d;
     s << "\nturn_cost_factor " << cfg.turn_cost_factor << "\n";
+    if (cfg.aimed_turns > 0) s << "aimed_turns " << cfg.aimed_turns << "\n";
     std::string n = note;
     std::replace(n.begin(), n.end(), '\n', ' ');
     s << "note " << n << "\n";
@@ -117,6 +163,8 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
             ls.clear();
         } else if (key == "turn_cost_factor") {
             ls >> c.turn_cost_factor;
+        } else if (key == "aimed_turns") {
+            ls >> c.aimed_turns;
         } else if (key == "note" || key.empty()) {
             continue;
         } else {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "learning/valuefn/intercept_state.h"
+#include "learning/valuefn/kinematic_bound.h"
 #include "learning/valuefn/result.h"
 #include "learning/valuefn/value_function.h"
 #include "skills/intercept/intercept_policy.h"
@@ -22,6 +23,11 @@ namespace rc2d::skills {
 ///   heading; turns beyond the inertia limit collapse into one maximal turn), forward dashes at
 ///   each of dash_powers, and doing nothing.
 /// modern: classic plus a full-power dash in each of dash_dirs_deg (relative to the body).
+/// aimed turns (both sets): for t = 1..aimed_turns, the turn that points the body exactly at
+///   the ball's noise-free position t cycles ahead (the largest turn towards it where the
+///   inertia does not allow that), the turns MB's Algorithm 1 makes. A grid of turns cannot
+///   hit those angles, and missing them costs cycles even with an exact value function.
+///   A candidate whose moment is within 0.25 deg of an earlier aimed turn's (or of 0) is dropped.
 struct LearntActionConfig {
     ActionSet action_set = ActionSet::Classic;
     double turn_step_deg = 5.0;
@@ -29,6 +35,7 @@ struct LearntActionConfig {
     std::vector<double> dash_dirs_deg{45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0};
     /// Shaping: a turn costs this many cycles in the lookahead (1 = the true cost).
     double turn_cost_factor = 1.0;
+    int aimed_turns = 0;  ///< 0: grid turns only (models written before aimed turns existed)
 };
 
 /// One candidate action with its immediate cost in cycles.
@@ -38,9 +45,14 @@ struct LearntAction {
     bool is_turn = false;
 };
 
-/// The candidate actions in state `self` (turn limits depend on the current speed).
-void buildLearntActions(const physics::Model& model, const physics::PlayerState& self,
+/// The candidate actions in state `s` (turn limits depend on the player's speed, aimed turns
+/// on the ball).
+void buildLearntActions(const physics::Model& model, const SimState& s,
                         const LearntActionConfig& cfg, std::vector<LearntAction>& out);
+
+/// The constants of valuefn::kinematicCycles for the player's type in `model` (type 0 when
+/// type_index is out of range).
+valuefn::KinematicParams kinematicParamsOf(const physics::Model& model, int type_index = 0);
 
 /// The normalised 6-D state of a SimState (ranges as in valuefn::InterceptStateRanges).
 std::array<double, 6> encodeSim(const SimState& s);

@@ -45,6 +45,34 @@ share = 0.5
 probe = 6
 )";
 
+// Approximate policy iteration from MB over the kinematic baseline (iteration 0 follows MB).
+const char* kTinyApi = R"(
+name = "api-test"
+seed = 3
+threads = 2
+[value]
+kind = "mlp"
+baseline = "kinematic"
+layers = [9, 6, 1]
+output_offset = 1.0
+output_scale = 3.0
+[algorithm]
+kind = "api"
+epsilon = 0.1
+successor_samples = 1
+first_epochs = 30
+fit_epochs = 10
+buffer_states = 20000
+[schedule]
+episodes = 24
+episodes_per_iteration = 8
+eval_count = 8
+[actions]
+turn_step_deg = 30
+aimed_turns = 10
+dash_powers = [100]
+)";
+
 std::string slurp(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
     std::stringstream s;
@@ -108,6 +136,44 @@ TEST_F(TrainerResume, StoppedAndResumedRunEqualsAnUninterruptedOne) {
     auto v = valuefn::loadValue((dir_ / "full" / "model_final.rc2dv").string());
     ASSERT_TRUE(v.ok()) << v.message();
     EXPECT_NE(v.value().metadata.find("rc2d-learnt-intercept"), std::string::npos);
+}
+
+TEST_F(TrainerResume, PolicyIterationFromMbResumesIdenticallyAndSavesABaselinedModel) {
+    ASSERT_EQ(run(kTinyApi, "full", false), 0);
+    ASSERT_EQ(run(kTinyApi, "split", false, 8), 0);  // stopped after iteration 0 (MB's episodes)
+    ASSERT_EQ(run(kTinyApi, "split", true), 0);
+    const auto a = slurp(dir_ / "full" / "model_final.rc2dv");
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a, slurp(dir_ / "split" / "model_final.rc2dv"));
+    auto v = valuefn::loadValue((dir_ / "full" / "model_final.rc2dv").string());
+    ASSERT_TRUE(v.ok()) << v.message();
+    EXPECT_EQ(v.value().value->kind(), "baselined");
+    EXPECT_NE(v.value().metadata.find("aimed_turns 10"), std::string::npos);
+    // The targets are MB-bounded Monte Carlo returns: the fit starts from sensible values, so
+    // even this tiny run's greedy policy reaches the ball in every held-out episode.
+    std::ifstream curve(dir_ / "full" / "curve.csv");
+    std::string header, line, last;
+    std::getline(curve, header);
+    while (std::getline(curve, line)) last = line;
+    ASSERT_FALSE(last.empty());
+    std::vector<std::string> cols;
+    std::stringstream ls(last);
+    for (std::string c; std::getline(ls, c, ',');) cols.push_back(c);
+    ASSERT_GT(cols.size(), 4U);
+    EXPECT_EQ(cols[4], "0") << "failures in: " << last;  // eval_failures
+}
+
+TEST(TrainConfig, KinematicBaselineNeedsAnMlpWithNineInputs) {
+    std::string six = kTinyApi;
+    six.replace(six.find("layers = [9, 6, 1]"), 18, "layers = [6, 6, 1]");
+    EXPECT_THROW(makeValueFunction(parseTrainConfig(six, "t"), physics::Model::withDefaultType(params::ServerParams::v19Defaults())),
+                 std::runtime_error);
+    std::string grid = kTinyApi;
+    grid.replace(grid.find("kind = \"mlp\""), 12, "kind = \"grid\"");
+    EXPECT_THROW(parseTrainConfig(grid, "t"), std::runtime_error);
+    const auto c = parseTrainConfig(kTinyApi, "t");
+    EXPECT_EQ(c.teacher, "mb");
+    EXPECT_EQ(c.actions.aimed_turns, 10);
 }
 
 TEST_F(TrainerResume, RefusesAChangedConfigAnExistingRunAndADamagedCheckpoint) {

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+
+#include "learning/valuefn/intercept_state.h"
+#include "worldmodel/geom/vec2.h"
+
+namespace rc2d::valuefn {
+
+/// The few physics constants the kinematic estimate needs (filled from a physics::Model by
+/// the skills layer, kinematicParamsOf; stored in model files so a file is self-contained).
+struct KinematicParams {
+    double ball_decay = 0.94;
+    double player_decay = 0.4;
+    double dash_accel_max = 0.6;  ///< m/cycle^2: the largest acceleration one dash gives
+    double player_speed_max = 1.05;
+    double kickable_area = 1.085;  ///< m
+};
+
+/// A cheap, continuous estimate of the cycles to interception from the 6-D state alone.
+struct KinematicEstimate {
+    /// The first time t at which the freely rolling ball comes within kickable_area plus the
+    /// player's best-case controlled displacement of where the player's current velocity would
+    /// carry it, interpolated linearly between whole cycles; 100 when no t <= 100 qualifies.
+    /// Turning is free and every dash points the right way, so it is optimistic; what it
+    /// misses (turns, acceleration lag) is left for a learnt residual (BaselinedValue). The
+    /// player's drift is part of it, so running away from the ball raises it, unlike a bound
+    /// on speed alone.
+    double cycles = 0.0;
+    /// The ball's position at the first whole cycle the estimate reaches (at t = 100 when
+    /// unreachable), in the state's frame (player at the origin, ball on +x).
+    geom::Vec2 aim;
+};
+
+KinematicEstimate kinematicEstimate(const InterceptState& s, const KinematicParams& p);
+/// kinematicEstimate(s, p).cycles.
+double kinematicCycles(const InterceptState& s, const KinematicParams& p);
+
+/// How many derived inputs kinematicFeatures adds to the 6-D state.
+inline constexpr int kKinematicFeatureCount = 3;
+
+/// Derived inputs for a residual learner, each in [0, 1]: the estimate's cycles / 60 (clamped),
+/// the angle between the body and the direction to the aim point / pi, and sqrt(aim distance
+/// / 60 m) (clamped). They are functions of the 6-D state; they spare a small network from
+/// having to work out where the ball will be met, which decides whether a turn is due.
+std::array<double, kKinematicFeatureCount> kinematicFeatures(const InterceptState& s,
+                                                             const KinematicEstimate& e);
+
+}  // namespace rc2d::valuefn
