@@ -5,6 +5,8 @@
 // deterministic shortest path). With a grid of turns alone it can be, and is.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "learning/evaluation.h"
 #include "learning/situations.h"
 #include "learning/train_episode.h"
@@ -76,6 +78,8 @@ TEST(AimedTurns, GreedyOverMbsExactValueIsNeverSlowerThanMb) {
         sum_with += with[i];
         sum_without += without[i];
     }
+    std::printf("cycles over %zu situations: mb %d, greedy over MB's value with aimed turns %d, "
+                "10-degree grid only %d\n", sits.size(), sum_mb, sum_with, sum_without);
     // The grid alone loses cycles against MB on this set (turns it cannot aim exactly).
     EXPECT_GT(sum_without, sum_mb);
     EXPECT_LE(sum_with, sum_mb);
