@@ -120,6 +120,9 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
         throw std::runtime_error(origin + ": [value] baseline = \"kinematic\" needs kind = \"mlp\" (a 9-input residual)");
     get(t, "algorithm", "successor_samples", c.successor_samples, origin);
     get(t, "algorithm", "first_epochs", c.first_epochs, origin);
+    get(t, "algorithm", "contender_samples", c.contender_samples, origin);
+    if (c.contender_samples < 0 || c.contender_samples > 16)
+        throw std::runtime_error(origin + ": [algorithm] contender_samples must be in 0..16");
     if (c.successor_samples < 0 || c.successor_samples > 16)
         throw std::runtime_error(origin + ": [algorithm] successor_samples must be in 0..16");
     if (c.algorithm == "api") c.teacher = "mb";  // policy iteration starts from MB by definition
@@ -154,10 +157,11 @@ std::unique_ptr<valuefn::ValueFunction> makeApproximator(const TrainConfig& c) {
         return std::make_unique<valuefn::CaseBaseValue>(valuefn::CaseBaseValue::Config{
             .dim = 6, .capacity = c.cb_capacity, .k = c.cb_k, .merge_radius = c.cb_merge_radius,
             .initial_value = c.initial_value});
-    const int inputs = c.value_baseline == "kinematic" ? valuefn::BaselinedValue::kResidualDim : 6;
-    if (c.mlp_layers.empty() || c.mlp_layers.front() != inputs)
-        throw std::runtime_error("mlp layers must start with " + std::to_string(inputs) +
-                                 " inputs" + (inputs == 6 ? "" : " (6-D state + kinematic features)"));
+    const bool kin = c.value_baseline == "kinematic";
+    if (c.mlp_layers.empty() ||
+        (kin ? !valuefn::BaselinedValue::validResidualDim(c.mlp_layers.front()) : c.mlp_layers.front() != 6))
+        throw std::runtime_error(kin ? "mlp layers must start with 9 or 11 inputs (6-D state + 3 or 5 kinematic features)"
+                                     : "mlp layers must start with 6 inputs");
     return std::make_unique<valuefn::MlpValue>(valuefn::MlpValue::Config{
         .layers = c.mlp_layers, .output_offset = c.mlp_offset, .output_scale = c.mlp_scale,
         .seed = c.seed});

@@ -55,6 +55,9 @@ struct TrainConfig {
     std::string teacher = "none";
     int max_train_cycles = 100;     ///< training episodes stop here (truncated: no MC target)
     int successor_samples = 2;      ///< api: random-action successors per visited state
+    /// api: also the successors of this many best-ranked actions under the current V (from
+    /// iteration 1 on), labelled by MB: the comparisons the greedy policy actually makes.
+    int contender_samples = 0;
     int first_epochs = 0;           ///< api/fvi: RPROP epochs of the first fit (0: fit_epochs)
 
     // [schedule]

@@ -348,9 +348,24 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
             ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5CCE55ULL,
                                          static_cast<std::uint64_t>(st_.iteration) * 100000007ULL + visit));
             std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
-            for (int j = 0; j < cfg_.successor_samples; ++j) {
+            std::vector<int> chosen;
+            for (int j = 0; j < cfg_.successor_samples; ++j) chosen.push_back(pick(rng.engine()));
+            if (cfg_.contender_samples > 0 && st_.iteration > 0) {
+                // The successors the lookahead ranks highest under the current V: where a
+                // wrong value changes the decision (iteration 0's V is untrained: none).
+                std::vector<std::pair<double, int>> q;
+                for (std::size_t i = 0; i < actions.size(); ++i) {
+                    skills::SimState n = s;
+                    n.advance(nf_, actions[i].command, rng);
+                    q.push_back({actions[i].cost + skills::successorValue(nf_, n, *v_), static_cast<int>(i)});
+                }
+                const auto top = std::min<std::size_t>(q.size(), static_cast<std::size_t>(cfg_.contender_samples));
+                std::partial_sort(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(top), q.end());
+                for (std::size_t i = 0; i < top; ++i) chosen.push_back(q[i].second);
+            }
+            for (int c : chosen) {
                 skills::SimState n = s;
-                n.advance(nf_, actions[static_cast<std::size_t>(pick(rng.engine()))].command, rng);
+                n.advance(nf_, actions[static_cast<std::size_t>(c)].command, rng);
                 if (!n.kickable(nf_)) pushAt({n, inf, inf, 0.0});
             }
         }

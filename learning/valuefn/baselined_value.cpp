@@ -12,22 +12,21 @@ namespace rc2d::valuefn {
 
 BaselinedValue::BaselinedValue(KinematicParams p, std::unique_ptr<ValueFunction> residual)
     : p_(p), residual_(std::move(residual)) {
-    if (!residual_ || residual_->inputDim() != kResidualDim)
-        throw std::invalid_argument("BaselinedValue: the residual needs " +
-                                    std::to_string(kResidualDim) + " inputs (6-D state + features)");
+    if (!residual_ || !validResidualDim(residual_->inputDim()))
+        throw std::invalid_argument("BaselinedValue: the residual needs 9 or 11 inputs (6-D state + 3 or 5 features)");
 }
 
 double BaselinedValue::baseline(std::span<const double> x) const {
     return kinematicCycles(denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]}), p_);
 }
 
-std::array<double, BaselinedValue::kResidualDim> BaselinedValue::residualInput(std::span<const double> x,
-                                                                             double* baseline) const {
+std::array<double, BaselinedValue::kMaxResidualDim> BaselinedValue::residualInput(
+    std::span<const double> x, double* baseline) const {
     const auto s = denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]});
     const auto e = kinematicEstimate(s, p_);
-    const auto f = kinematicFeatures(s, e);
+    const auto f = kinematicFeatures(s, e, p_, residualDim() - 6);
     if (baseline) *baseline = e.cycles;
-    std::array<double, kResidualDim> in{};
+    std::array<double, kMaxResidualDim> in{};
     std::copy(x.begin(), x.begin() + 6, in.begin());
     std::copy(f.begin(), f.end(), in.begin() + 6);
     return in;
@@ -36,17 +35,18 @@ std::array<double, BaselinedValue::kResidualDim> BaselinedValue::residualInput(s
 double BaselinedValue::evaluate(std::span<const double> x) const {
     double b = 0.0;
     const auto in = residualInput(x, &b);
-    return b + residual_->evaluate(in);
+    return b + residual_->evaluate(std::span<const double>(in.data(), static_cast<std::size_t>(residualDim())));
 }
 
 FitReport BaselinedValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) {
-    Eigen::MatrixXd R(X.rows(), kResidualDim);
+    const int dim = residualDim();
+    Eigen::MatrixXd R(X.rows(), dim);
     Eigen::VectorXd r(y.size());
     for (Eigen::Index i = 0; i < X.rows(); ++i) {
         const double x[6] = {X(i, 0), X(i, 1), X(i, 2), X(i, 3), X(i, 4), X(i, 5)};
         double b = 0.0;
         const auto in = residualInput(x, &b);
-        for (int c = 0; c < kResidualDim; ++c) R(i, c) = in[static_cast<std::size_t>(c)];
+        for (int c = 0; c < dim; ++c) R(i, c) = in[static_cast<std::size_t>(c)];
         r(i) = y(i) - b;
     }
     return residual_->fit(R, r, opt);  // the residual's error is V's error
@@ -55,7 +55,7 @@ FitReport BaselinedValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y
 void BaselinedValue::update(std::span<const double> x, double target, double rate) {
     double b = 0.0;
     const auto in = residualInput(x, &b);
-    residual_->update(in, target - b, rate);
+    residual_->update(std::span<const double>(in.data(), static_cast<std::size_t>(residualDim())), target - b, rate);
 }
 
 void BaselinedValue::savePayload(ByteWriter& w) const {
@@ -82,9 +82,9 @@ Result<std::unique_ptr<BaselinedValue>> BaselinedValue::fromPayload(ByteReader& 
     if (kind == "baselined") return R::error("baselined: nested baselines are not allowed");
     auto inner = decodePayload(kind, r, size);
     if (!inner) return R::error("baselined: " + inner.message());
-    if (inner.value()->inputDim() != kResidualDim)
+    if (!validResidualDim(inner.value()->inputDim()))
         return R::error("baselined: residual has " + std::to_string(inner.value()->inputDim()) +
-                        " inputs, expected " + std::to_string(kResidualDim));
+                        " inputs, expected 9 or 11");
     return R(std::make_unique<BaselinedValue>(p, std::move(inner.value())));
 }
 

@@ -33,18 +33,26 @@ struct KinematicEstimate {
     geom::Vec2 aim;
 };
 
-KinematicEstimate kinematicEstimate(const InterceptState& s, const KinematicParams& p);
+/// delay_cycles > 0: the same with the first dash `delay_cycles` cycles late (the player spends
+/// them turning; its drift goes on): where one or two turns cost the chance of an early catch.
+KinematicEstimate kinematicEstimate(const InterceptState& s, const KinematicParams& p,
+                                    int delay_cycles = 0);
 /// kinematicEstimate(s, p).cycles.
 double kinematicCycles(const InterceptState& s, const KinematicParams& p);
 
-/// How many derived inputs kinematicFeatures adds to the 6-D state.
-inline constexpr int kKinematicFeatureCount = 3;
+/// The most derived inputs kinematicFeatures gives (models use the first 3 or all 5).
+inline constexpr int kKinematicFeatureCount = 5;
 
-/// Derived inputs for a residual learner, each in [0, 1]: the estimate's cycles / 60 (clamped),
-/// the angle between the body and the direction to the aim point / pi, and sqrt(aim distance
-/// / 60 m) (clamped). They are functions of the 6-D state; they spare a small network from
-/// having to work out where the ball will be met, which decides whether a turn is due.
+/// Derived inputs for a residual learner, each in [0, 1]: (0) the estimate's cycles / 60
+/// (clamped), (1) the angle between the body and the direction to the aim point / pi, (2)
+/// sqrt(aim distance / 60 m) (clamped), (3, 4) the cycles / 60 of the estimates with the first
+/// dash one and two cycles late. They are functions of the 6-D state; they spare a small network
+/// from having to work out where the ball will be met, which decides whether a turn is due, and
+/// whether a turn loses the early chance (a ball passing close by). `e` is the undelayed
+/// estimate; only the first `count` entries are computed, the rest are 0.
 std::array<double, kKinematicFeatureCount> kinematicFeatures(const InterceptState& s,
-                                                             const KinematicEstimate& e);
+                                                             const KinematicEstimate& e,
+                                                             const KinematicParams& p,
+                                                             int count = kKinematicFeatureCount);
 
 }  // namespace rc2d::valuefn

@@ -60,6 +60,7 @@ output_scale = 3.0
 kind = "api"
 epsilon = 0.1
 successor_samples = 1
+contender_samples = 1
 first_epochs = 30
 fit_epochs = 10
 buffer_states = 20000

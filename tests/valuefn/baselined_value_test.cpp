@@ -31,7 +31,7 @@ TEST(BaselinedValue, IsTheKinematicEstimatePlusTheResidualOverStateAndFeatures) 
         const auto x = randomState(g);
         const auto s = denormaliseInterceptState(x);
         const auto e = kinematicEstimate(s, KinematicParams{});
-        const auto f = kinematicFeatures(s, e);
+        const auto f = kinematicFeatures(s, e, KinematicParams{}, 3);
         const std::array<double, 9> in{x[0], x[1], x[2], x[3], x[4], x[5], f[0], f[1], f[2]};
         EXPECT_DOUBLE_EQ(v->evaluate(x), e.cycles + residual.evaluate(in));
         EXPECT_DOUBLE_EQ(v->baseline(x), e.cycles);
@@ -40,6 +40,26 @@ TEST(BaselinedValue, IsTheKinematicEstimatePlusTheResidualOverStateAndFeatures) 
             EXPECT_LE(fi, 1.0);
         }
     }
+}
+
+TEST(BaselinedValue, ElevenInputResidualsGetTheDelayedEstimatesToo) {
+    BaselinedValue v(KinematicParams{}, std::make_unique<MlpValue>(MlpValue::Config{.layers = {11, 5, 1}, .seed = 2}));
+    std::mt19937_64 g(4);
+    for (int i = 0; i < 10; ++i) {
+        const auto x = randomState(g);
+        const auto s = denormaliseInterceptState(x);
+        const auto in = v.residualInput(x);
+        EXPECT_DOUBLE_EQ(in[9], std::min(kinematicEstimate(s, KinematicParams{}, 1).cycles, 60.0) / 60.0);
+        EXPECT_DOUBLE_EQ(in[10], std::min(kinematicEstimate(s, KinematicParams{}, 2).cycles, 60.0) / 60.0);
+        EXPECT_GE(in[10], in[9]);  // a later first dash never catches earlier
+        EXPECT_GE(in[9], in[6]);
+        EXPECT_DOUBLE_EQ(v.evaluate(x), kinematicCycles(s, KinematicParams{}) +
+                                            v.residual().evaluate(std::span<const double>(in.data(), 11)));
+    }
+    auto back = decodeValue(encodeValue(v, ""));
+    ASSERT_TRUE(back.ok()) << back.message();
+    const std::array<double, 6> x{0.3, 0.5, 0.5, 0.5, 0.4, 0.7};
+    EXPECT_EQ(back.value().value->evaluate(x), v.evaluate(x));
 }
 
 TEST(BaselinedValue, FitLearnsOnlyWhatTheBaselineMisses) {
@@ -108,7 +128,7 @@ TEST(BaselinedValue, PayloadErrorsAreNamed) {
     ByteReader r(bad.bytes().data(), bad.bytes().size());
     auto res = BaselinedValue::fromPayload(r);
     ASSERT_FALSE(res.ok());
-    EXPECT_NE(res.message().find("expected 9"), std::string::npos) << res.message();
+    EXPECT_NE(res.message().find("expected 9 or 11"), std::string::npos) << res.message();
 }
 
 }  // namespace

@@ -29,6 +29,19 @@ TEST(KinematicCycles, HandComputedStillBall) {
     EXPECT_GT(t20, (20.0 - 1.085) / 1.05 - 1e-9);
 }
 
+TEST(KinematicCycles, ADelayedFirstDashShiftsAStillCaseByTheDelay) {
+    // Still ball, still player: nothing moves during the delay, so the crossing moves by it.
+    const KinematicParams p;
+    const double t0 = kinematicEstimate(at(3.0), p).cycles;
+    EXPECT_NEAR(kinematicEstimate(at(3.0), p, 1).cycles, t0 + 1.0, 1e-12);
+    EXPECT_NEAR(kinematicEstimate(at(3.0), p, 2).cycles, t0 + 2.0, 1e-12);
+    // A ball passing close by: caught early if the player dashes at once, much later (or
+    // not within the horizon) when the first dash waits two cycles.
+    const auto pass = at(1.5, 0.0, 0.9);
+    EXPECT_LT(kinematicEstimate(pass, p).cycles, 2.0);
+    EXPECT_GT(kinematicEstimate(pass, p, 2).cycles, kinematicEstimate(pass, p).cycles + 4.0);
+}
+
 TEST(KinematicCycles, MonotoneInTheObviousDirections) {
     const KinematicParams p;
     // Farther is later; a ball rolling towards the player is earlier, away later.
