@@ -34,12 +34,14 @@ std::vector<double> TrainingEpisode::returns() const {
     return g;
 }
 
-TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& noise_free,
-                                   const skills::SimState& start, const valuefn::ValueFunction& v,
-                                   const skills::LearntActionConfig& cfg, double epsilon,
-                                   ph::Rng& rng, int max_cycles) {
+namespace {
+
+/// The episode loop both recorders share: `choose(s)` gives the command and its cost in state
+/// s (it may draw from rng, before the step's noise does).
+template <class Choose>
+TrainingEpisode recordEpisode(const ph::Model& model, const skills::SimState& start, ph::Rng& rng,
+                              int max_cycles, Choose&& choose) {
     TrainingEpisode ep;
-    std::vector<skills::LearntAction> actions;
     skills::SimState s = start;
     for (int k = 0; k <= kMaxEpisodeCycles; ++k) {
         if (s.kickable(model)) {
@@ -53,13 +55,7 @@ TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& nois
             ep.truncated = true;
             return ep;
         }
-        int best = 0;
-        skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
-        if (epsilon > 0.0 && rng.bernoulli(epsilon)) {
-            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
-            best = pick(rng.engine());
-        }
-        const auto& a = actions[static_cast<std::size_t>(best)];
+        const skills::LearntAction a = choose(s);
         ep.visited.push_back({s, a.cost});
         s.advance(model, a.command, rng);
     }
@@ -68,44 +64,45 @@ TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& nois
     return ep;
 }
 
+/// A uniformly random index into `actions` (which must not be empty).
+std::size_t randomIndex(const std::vector<skills::LearntAction>& actions, ph::Rng& rng) {
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
+    return static_cast<std::size_t>(pick(rng.engine()));
+}
+
+}  // namespace
+
+TrainingEpisode runTrainingEpisode(const ph::Model& model, const ph::Model& noise_free,
+                                   const skills::SimState& start, const valuefn::ValueFunction& v,
+                                   const skills::LearntActionConfig& cfg, double epsilon,
+                                   ph::Rng& rng, int max_cycles) {
+    std::vector<skills::LearntAction> actions;
+    return recordEpisode(model, start, rng, max_cycles, [&](const skills::SimState& s) {
+        int best = 0;
+        skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
+        if (epsilon > 0.0 && rng.bernoulli(epsilon)) return actions[randomIndex(actions, rng)];
+        return actions[static_cast<std::size_t>(best)];
+    });
+}
+
 TrainingEpisode runTeacherEpisode(const ph::Model& model, const ph::Model& noise_free,
                                   const skills::SimState& start, const skills::LearntActionConfig& cfg,
                                   double epsilon, ph::Rng& rng, int max_cycles) {
-    TrainingEpisode ep;
     std::vector<skills::LearntAction> actions;
     skills::MbPolicy mb(skills::TurnTolerance{});
     skills::InterceptContext ctx;
     ctx.model = &noise_free;
-    skills::SimState s = start;
-    for (int k = 0; k <= kMaxEpisodeCycles; ++k) {
-        if (s.kickable(model)) {
-            ep.cycles = k;
-            ep.success = true;
-            return ep;
-        }
-        if (k == kMaxEpisodeCycles) break;
-        if (k >= max_cycles) {
-            ep.cycles = kMaxEpisodeCycles;
-            ep.truncated = true;
-            return ep;
-        }
-        ph::BodyCommand cmd;
+    return recordEpisode(model, start, rng, max_cycles, [&](const skills::SimState& s) {
         if (epsilon > 0.0 && rng.bernoulli(epsilon)) {
             skills::buildLearntActions(noise_free, s, cfg, actions);
-            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
-            cmd = actions[static_cast<std::size_t>(pick(rng.engine()))].command;
-        } else {
-            ctx.self = s.self;
-            ctx.ball = s.ball;
-            cmd = mb.decide(ctx).command;
+            return actions[randomIndex(actions, rng)];
         }
+        ctx.self = s.self;
+        ctx.ball = s.ball;
+        const auto cmd = mb.decide(ctx).command;
         const bool turn = std::holds_alternative<ph::Turn>(cmd);
-        ep.visited.push_back({s, turn ? cfg.turn_cost_factor : 1.0});
-        s.advance(model, cmd, rng);
-    }
-    ep.cycles = kMaxEpisodeCycles;
-    ep.success = false;
-    return ep;
+        return skills::LearntAction{cmd, turn ? cfg.turn_cost_factor : 1.0, turn};
+    });
 }
 
 int greedyEpisodeCycles(const ph::Model& model, const ph::Model& noise_free,

@@ -138,6 +138,53 @@ int mbCycles(const ph::Model& nf, const Situation& sit) {
     return mbRollout(nf, simStateOfSituation(sit), nullptr);
 }
 
+/// api's extra training states around a visited state s: successors of successor_samples
+/// random candidate actions, and (from iteration 1 on) of the contender_samples actions the
+/// lookahead ranks highest under the current V, i.e. where a wrong value changes the decision
+/// (iteration 0's V is untrained). Kickable successors need no value and are left out. The
+/// picks draw from an Rng seeded by the visit index, so they do not depend on threads.
+class SuccessorSampler {
+public:
+    SuccessorSampler(const ph::Model& nf, const valuefn::ValueFunction& v,
+                     const skills::LearntActionConfig& actions, const TrainConfig& cfg, int iteration)
+        : nf_(nf), v_(v), actions_cfg_(actions), cfg_(cfg), iteration_(iteration) {}
+
+    const std::vector<skills::SimState>& sample(const skills::SimState& s, std::uint64_t visit) {
+        out_.clear();
+        chosen_.clear();
+        skills::buildLearntActions(nf_, s, actions_cfg_, actions_);
+        ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5CCE55ULL,
+                                     static_cast<std::uint64_t>(iteration_) * 100000007ULL + visit));
+        std::uniform_int_distribution<int> pick(0, static_cast<int>(actions_.size()) - 1);
+        for (int j = 0; j < cfg_.successor_samples; ++j) chosen_.push_back(pick(rng.engine()));
+        if (cfg_.contender_samples > 0 && iteration_ > 0) {
+            q_.clear();
+            for (std::size_t i = 0; i < actions_.size(); ++i)
+                q_.push_back({skills::actionValue(nf_, s, actions_[i], v_, rng), static_cast<int>(i)});
+            const auto top = std::min<std::size_t>(q_.size(), static_cast<std::size_t>(cfg_.contender_samples));
+            std::partial_sort(q_.begin(), q_.begin() + static_cast<std::ptrdiff_t>(top), q_.end());
+            for (std::size_t i = 0; i < top; ++i) chosen_.push_back(q_[i].second);
+        }
+        for (int c : chosen_) {
+            skills::SimState n = s;
+            n.advance(nf_, actions_[static_cast<std::size_t>(c)].command, rng);
+            if (!n.kickable(nf_)) out_.push_back(n);
+        }
+        return out_;
+    }
+
+private:
+    const ph::Model& nf_;
+    const valuefn::ValueFunction& v_;
+    const skills::LearntActionConfig& actions_cfg_;
+    const TrainConfig& cfg_;
+    int iteration_;
+    std::vector<skills::LearntAction> actions_;
+    std::vector<int> chosen_;
+    std::vector<std::pair<double, int>> q_;
+    std::vector<skills::SimState> out_;
+};
+
 }  // namespace
 
 std::string curveCsv(const std::vector<CurvePoint>& curve) {
@@ -335,6 +382,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     const bool api = cfg_.algorithm == "api";
     skills::LearntActionConfig a = cfg_.actions;
     a.turn_cost_factor = st_.turn_cost_factor;
+    SuccessorSampler successors{nf_, *v_, a, cfg_, st_.iteration};
     std::uint64_t visit = 0;
     for (const auto& ep : eps) {
         const auto g = ep.returns();
@@ -342,32 +390,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
             const auto& s = ep.visited[k].state;
             pushAt({s, g[k], inf, 0.0});
             if (!api) continue;
-            // The states the lookahead will compare: successors of random candidate actions.
-            std::vector<skills::LearntAction> actions;
-            skills::buildLearntActions(nf_, s, a, actions);
-            ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5CCE55ULL,
-                                         static_cast<std::uint64_t>(st_.iteration) * 100000007ULL + visit));
-            std::uniform_int_distribution<int> pick(0, static_cast<int>(actions.size()) - 1);
-            std::vector<int> chosen;
-            for (int j = 0; j < cfg_.successor_samples; ++j) chosen.push_back(pick(rng.engine()));
-            if (cfg_.contender_samples > 0 && st_.iteration > 0) {
-                // The successors the lookahead ranks highest under the current V: where a
-                // wrong value changes the decision (iteration 0's V is untrained: none).
-                std::vector<std::pair<double, int>> q;
-                for (std::size_t i = 0; i < actions.size(); ++i) {
-                    skills::SimState n = s;
-                    n.advance(nf_, actions[i].command, rng);
-                    q.push_back({actions[i].cost + skills::successorValue(nf_, n, *v_), static_cast<int>(i)});
-                }
-                const auto top = std::min<std::size_t>(q.size(), static_cast<std::size_t>(cfg_.contender_samples));
-                std::partial_sort(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(top), q.end());
-                for (std::size_t i = 0; i < top; ++i) chosen.push_back(q[i].second);
-            }
-            for (int c : chosen) {
-                skills::SimState n = s;
-                n.advance(nf_, actions[static_cast<std::size_t>(c)].command, rng);
-                if (!n.kickable(nf_)) pushAt({n, inf, inf, 0.0});
-            }
+            for (const auto& n : successors.sample(s, visit)) pushAt({n, inf, inf, 0.0});
         }
     }
     // Broad states (canonical, but the ball anywhere from near to far) so the backups reach

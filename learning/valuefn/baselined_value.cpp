@@ -23,9 +23,11 @@ double BaselinedValue::baseline(std::span<const double> x) const {
 std::array<double, BaselinedValue::kMaxResidualDim> BaselinedValue::residualInput(
     std::span<const double> x, double* baseline) const {
     const auto s = denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]});
-    const auto e = kinematicEstimate(s, p_);
-    const auto f = kinematicFeatures(s, e, p_, residualDim() - 6);
-    if (baseline) *baseline = e.cycles;
+    const int features = residualDim() - 6;
+    // Delays 1 and 2 only when the residual reads them (features 4 and 5).
+    const auto e = kinematicEstimates(s, p_, features > 3 ? kMaxKinematicDelay + 1 : 1);
+    const auto f = kinematicFeatures(s, e, features);
+    if (baseline) *baseline = e[0].cycles;
     std::array<double, kMaxResidualDim> in{};
     std::copy(x.begin(), x.begin() + 6, in.begin());
     std::copy(f.begin(), f.end(), in.begin() + 6);

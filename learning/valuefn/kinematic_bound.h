@@ -37,6 +37,16 @@ struct KinematicEstimate {
 /// them turning; its drift goes on): where one or two turns cost the chance of an early catch.
 KinematicEstimate kinematicEstimate(const InterceptState& s, const KinematicParams& p,
                                     int delay_cycles = 0);
+/// The longest first-dash delay kinematicFeatures uses.
+inline constexpr int kMaxKinematicDelay = 2;
+
+/// The estimates for the delays 0, 1, ..., count - 1 (count in 1..kMaxKinematicDelay + 1), in one
+/// pass over the ball's path; entries past count are left default. Each equals
+/// kinematicEstimate(s, p, delay) exactly.
+std::array<KinematicEstimate, kMaxKinematicDelay + 1> kinematicEstimates(const InterceptState& s,
+                                                                         const KinematicParams& p,
+                                                                         int count);
+
 /// kinematicEstimate(s, p).cycles.
 double kinematicCycles(const InterceptState& s, const KinematicParams& p);
 
@@ -48,11 +58,11 @@ inline constexpr int kKinematicFeatureCount = 5;
 /// sqrt(aim distance / 60 m) (clamped), (3, 4) the cycles / 60 of the estimates with the first
 /// dash one and two cycles late. They are functions of the 6-D state; they spare a small network
 /// from having to work out where the ball will be met, which decides whether a turn is due, and
-/// whether a turn loses the early chance (a ball passing close by). `e` is the undelayed
-/// estimate; only the first `count` entries are computed, the rest are 0.
-std::array<double, kKinematicFeatureCount> kinematicFeatures(const InterceptState& s,
-                                                             const KinematicEstimate& e,
-                                                             const KinematicParams& p,
-                                                             int count = kKinematicFeatureCount);
+/// whether a turn loses the early chance (a ball passing close by). `e` holds the estimates for
+/// the delays 0, 1, 2 (kinematicEstimates; only those the count needs are read); only the first
+/// `count` entries are computed, the rest are 0.
+std::array<double, kKinematicFeatureCount> kinematicFeatures(
+    const InterceptState& s, const std::array<KinematicEstimate, kMaxKinematicDelay + 1>& e,
+    int count = kKinematicFeatureCount);
 
 }  // namespace rc2d::valuefn

@@ -97,6 +97,13 @@ double successorValue(const ph::Model& model, const SimState& next, const valuef
     return std::clamp(v.evaluate(x), 0.0, double(learn::kMaxEpisodeCycles));
 }
 
+double actionValue(const ph::Model& noise_free, const SimState& s, const LearntAction& a,
+                   const valuefn::ValueFunction& v, ph::Rng& rng) {
+    SimState n = s;
+    n.advance(noise_free, a.command, rng);
+    return a.cost + successorValue(noise_free, n, v);
+}
+
 double greedyLookahead(const ph::Model& noise_free, const SimState& s,
                        const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
                        std::vector<LearntAction>& actions, int* best_index) {
@@ -105,9 +112,7 @@ double greedyLookahead(const ph::Model& noise_free, const SimState& s,
     double best = std::numeric_limits<double>::infinity();
     int arg = 0;
     for (std::size_t i = 0; i < actions.size(); ++i) {
-        SimState n = s;
-        n.advance(noise_free, actions[i].command, rng);
-        const double q = actions[i].cost + successorValue(noise_free, n, v);
+        const double q = actionValue(noise_free, s, actions[i], v, rng);
         if (q < best) {
             best = q;
             arg = static_cast<int>(i);

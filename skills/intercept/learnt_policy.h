@@ -62,6 +62,11 @@ std::array<double, 6> encodeSim(const SimState& s);
 double successorValue(const physics::Model& model, const SimState& next,
                       const valuefn::ValueFunction& v);
 
+/// Q(a) = cost(a) + successorValue(step(s, a)) through the noise-free model (rng is never
+/// drawn from; passed in so a caller's loop does not construct one per action).
+double actionValue(const physics::Model& noise_free, const SimState& s, const LearntAction& a,
+                   const valuefn::ValueFunction& v, physics::Rng& rng);
+
 /// Greedy one-step lookahead: Q(a) = cost(a) + V(step(s, a)) through the noise-free model, the
 /// minimum over the actions. Returns min Q; best_index (optional) gets the argmin (first on
 /// ties, so the choice is deterministic). `actions` is scratch space (reused, no allocation

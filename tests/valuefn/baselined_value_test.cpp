@@ -31,7 +31,7 @@ TEST(BaselinedValue, IsTheKinematicEstimatePlusTheResidualOverStateAndFeatures) 
         const auto x = randomState(g);
         const auto s = denormaliseInterceptState(x);
         const auto e = kinematicEstimate(s, KinematicParams{});
-        const auto f = kinematicFeatures(s, e, KinematicParams{}, 3);
+        const auto f = kinematicFeatures(s, kinematicEstimates(s, KinematicParams{}, 1), 3);
         const std::array<double, 9> in{x[0], x[1], x[2], x[3], x[4], x[5], f[0], f[1], f[2]};
         EXPECT_DOUBLE_EQ(v->evaluate(x), e.cycles + residual.evaluate(in));
         EXPECT_DOUBLE_EQ(v->baseline(x), e.cycles);
