@@ -1,18 +1,17 @@
 # SPDX-License-Identifier: MIT
-# The composition root. Library code of the agent (cycle loop, team play, logging) goes into
+# The composition root. Library code of the agent (cycle loop, team adapter, logging) goes into
 # rc2d_agent; every `rc2d <subcommand>` lives in commands/<name>_command.cpp and registers
 # itself, so adding a subcommand never touches a shared file. The command sources are compiled
 # straight into the executable (not a static library) so their registrations are never dropped.
 set(RC2D_AGENT_LINK rc2d::params rc2d::physics spdlog::spdlog fmt::fmt CLI11::CLI11
     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads)
-foreach(layer protocol udp worldmodel trace valuefn skills learning replay)
+foreach(layer pitch protocol udp worldmodel trace valuefn skills team learning replay)
   if(TARGET rc2d::${layer})
     list(APPEND RC2D_AGENT_LINK rc2d::${layer})
   endif()
 endforeach()
 
-file(GLOB RC2D_AGENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/team/*.cpp)
+file(GLOB RC2D_AGENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 rc2d_library(agent SOURCES ${RC2D_AGENT_SOURCES} PUBLIC_LINK ${RC2D_AGENT_LINK})
 
 file(GLOB RC2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "agent/player.h"
-#include "agent/team/team_play_adapter.h"
+#include "agent/team_play_adapter.h"
 
 #include <algorithm>
 #include <variant>

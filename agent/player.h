@@ -19,7 +19,7 @@ class UdpClient;
 
 namespace rc2d::agent {
 
-class TeamPlay;  // agent/team/team_play_adapter.h: the team play (issue 6)
+class TeamPlay;  // agent/team_play_adapter.h: the team play (issue 6)
 
 /// How `rc2d play` was asked to run.
 struct PlayerOptions {

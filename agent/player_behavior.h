@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "net/protocol/commands.h"
-#include "worldmodel/physics/command.h"
+#include "sim/physics/command.h"
 #include "worldmodel/world_model.h"
 
 namespace rc2d::agent {

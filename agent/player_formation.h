@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "worldmodel/geom/vec2.h"
+#include "sim/geom/vec2.h"
 
 namespace rc2d::agent {
 

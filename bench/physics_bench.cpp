@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "worldmodel/physics/step.h"
+#include "sim/physics/step.h"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <random>
 #include <vector>
 
-#include "learning/valuefn/baselined_value.h"
-#include "learning/valuefn/case_base_value.h"
-#include "learning/valuefn/grid_value.h"
-#include "learning/valuefn/mlp_value.h"
+#include "valuefn/baselined_value.h"
+#include "valuefn/case_base_value.h"
+#include "valuefn/grid_value.h"
+#include "valuefn/mlp_value.h"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "net/protocol/commands.h"
 #include "net/protocol/parser.h"
-#include "worldmodel/params/param_io.h"
+#include "sim/params/param_io.h"
 
 namespace {
 

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "worldmodel/physics/state.h"
+#include "sim/physics/state.h"
+#include "skills/intercept/sim.h"
 
 namespace rc2d::learn {
 
@@ -31,5 +32,7 @@ struct EpisodeResult {
 
 /// Episode limits from the benchmark definition.
 inline constexpr int kMaxEpisodeCycles = 100;
+// The learnt policy clamps its values to the planners' horizon (skills must not see learning/).
+static_assert(kMaxEpisodeCycles == skills::kInterceptHorizon);
 
 }  // namespace rc2d::learn

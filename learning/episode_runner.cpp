@@ -6,8 +6,8 @@
 #include <span>
 
 #include "learning/situations.h"
-#include "worldmodel/physics/formulas.h"
-#include "worldmodel/physics/step.h"
+#include "sim/physics/formulas.h"
+#include "sim/physics/step.h"
 
 namespace rc2d::learn {
 

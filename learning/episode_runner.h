@@ -5,8 +5,8 @@
 
 #include "learning/episode.h"
 #include "skills/intercept/intercept_policy.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/rng.h"
+#include "sim/physics/model.h"
+#include "sim/physics/rng.h"
 
 namespace rc2d::learn {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "worldmodel/physics/rng.h"
+#include "sim/physics/rng.h"
 
 namespace rc2d::learn {
 

@@ -10,7 +10,7 @@
 #include "learning/episode.h"
 #include "learning/episode_runner.h"
 #include "skills/intercept/intercept_factory.h"
-#include "worldmodel/params/server_params.h"
+#include "sim/params/server_params.h"
 
 namespace rc2d::learn {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "worldmodel/physics/rng.h"
+#include "sim/physics/rng.h"
 
 namespace rc2d::learn {
 

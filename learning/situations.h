@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "learning/episode.h"
-#include "worldmodel/params/server_params.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/state.h"
+#include "sim/params/server_params.h"
+#include "sim/physics/model.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::learn {
 

@@ -7,10 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "learning/valuefn/baselined_value.h"
-#include "learning/valuefn/case_base_value.h"
-#include "learning/valuefn/grid_value.h"
-#include "learning/valuefn/mlp_value.h"
+#include "valuefn/baselined_value.h"
+#include "valuefn/case_base_value.h"
+#include "valuefn/grid_value.h"
+#include "valuefn/mlp_value.h"
 
 namespace rc2d::learn {
 

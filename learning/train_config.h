@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "learning/start_sampler.h"
-#include "learning/valuefn/value_function.h"
+#include "valuefn/value_function.h"
 #include "skills/intercept/learnt_policy.h"
 
 namespace rc2d::learn {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "learning/episode.h"
-#include "learning/valuefn/value_function.h"
+#include "valuefn/value_function.h"
 #include "skills/intercept/learnt_policy.h"
 #include "skills/intercept/sim.h"
 

@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "learning/situations.h"
-#include "learning/valuefn/value_file.h"
+#include "valuefn/value_file.h"
 #include "skills/intercept/mb_policy.h"
 
 namespace rc2d::learn {

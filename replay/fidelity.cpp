@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "replay/situations.h"
-#include "worldmodel/physics/step.h"
+#include "sim/physics/step.h"
 
 namespace rc2d::replay {
 

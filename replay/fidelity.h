@@ -8,7 +8,7 @@
 #include "replay/distribution.h"
 #include "replay/game_log.h"
 #include "replay/text_log.h"
-#include "worldmodel/physics/model.h"
+#include "sim/physics/model.h"
 
 namespace rc2d::replay {
 

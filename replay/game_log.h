@@ -9,11 +9,11 @@
 
 #include "replay/line_source.h"
 #include "replay/play_mode.h"
-#include "worldmodel/geom/vec2.h"
-#include "worldmodel/params/player_params.h"
-#include "worldmodel/params/player_type.h"
-#include "worldmodel/params/server_params.h"
-#include "worldmodel/physics/state.h"
+#include "sim/geom/vec2.h"
+#include "sim/params/player_params.h"
+#include "sim/params/player_type.h"
+#include "sim/params/server_params.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::replay {
 

@@ -10,7 +10,7 @@
 
 #include "replay/game_log.h"
 #include "replay/sexp_cursor.h"
-#include "worldmodel/params/param_io.h"
+#include "sim/params/param_io.h"
 
 namespace rc2d::replay {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "replay/game_log.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/state.h"
+#include "sim/physics/model.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::replay {
 

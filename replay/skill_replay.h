@@ -8,7 +8,7 @@
 
 #include "replay/situations.h"
 #include "skills/intercept/intercept_policy.h"
-#include "worldmodel/physics/model.h"
+#include "sim/physics/model.h"
 
 namespace rc2d::replay {
 

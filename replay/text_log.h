@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "replay/game_log.h"
-#include "worldmodel/physics/command.h"
+#include "sim/physics/command.h"
 
 namespace rc2d::replay {
 

@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "worldmodel/geom/vec2.h"
+#include "sim/geom/vec2.h"
 
 namespace rc2d::wm {
 

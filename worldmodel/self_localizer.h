@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "net/protocol/messages.h"
-#include "worldmodel/landmarks.h"
+#include "sim/pitch/landmarks.h"
 
 namespace rc2d::wm {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "worldmodel/physics/step.h"
+#include "sim/physics/step.h"
 
 namespace rc2d::wm {
 

@@ -7,12 +7,12 @@
 
 #include "net/protocol/messages.h"
 #include "worldmodel/ball_filter.h"
-#include "worldmodel/landmarks.h"
-#include "worldmodel/physics/command.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/rng.h"
-#include "worldmodel/physics/state.h"
-#include "worldmodel/physics/step.h"
+#include "sim/pitch/landmarks.h"
+#include "sim/physics/command.h"
+#include "sim/physics/model.h"
+#include "sim/physics/rng.h"
+#include "sim/physics/state.h"
+#include "sim/physics/step.h"
 #include "worldmodel/self_localizer.h"
 
 namespace rc2d::wm {

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "agent/subcommand.h"
-#include "worldmodel/trace/replay.h"
+#include "sim/trace/replay.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "agent/subcommand.h"
-#include "worldmodel/params/player_type.h"
+#include "sim/params/player_type.h"
 
 namespace {
 

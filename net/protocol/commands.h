@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "net/protocol/messages.h"
-#include "worldmodel/physics/command.h"
+#include "sim/physics/command.h"
 
 namespace rc2d::net {
 

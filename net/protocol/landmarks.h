@@ -8,7 +8,7 @@
 #include <span>
 #include <string_view>
 
-#include "worldmodel/geom/vec2.h"
+#include "sim/geom/vec2.h"
 
 namespace rc2d::net {
 

@@ -13,9 +13,9 @@
 #include <variant>
 #include <vector>
 
-#include "worldmodel/params/player_params.h"
-#include "worldmodel/params/player_type.h"
-#include "worldmodel/params/server_params.h"
+#include "sim/params/player_params.h"
+#include "sim/params/player_type.h"
+#include "sim/params/server_params.h"
 
 namespace rc2d::net {
 

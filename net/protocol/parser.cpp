@@ -5,7 +5,7 @@
 
 #include "net/protocol/message_parsers.h"
 #include "net/protocol/text_cursor.h"
-#include "worldmodel/params/param_io.h"
+#include "sim/params/param_io.h"
 
 namespace rc2d::net {
 namespace detail {

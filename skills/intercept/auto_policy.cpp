@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "learning/valuefn/intercept_state.h"
+#include "valuefn/intercept_state.h"
 #include "skills/intercept/intercept_factory.h"
 #include "skills/intercept/learnt_policy.h"
 #include "skills/intercept/sim.h"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "skills/intercept/intercept_policy.h"
-#include "worldmodel/physics/model.h"
+#include "sim/physics/model.h"
 
 namespace rc2d::skills {
 

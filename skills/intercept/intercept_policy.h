@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "worldmodel/physics/command.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/state.h"
+#include "sim/physics/command.h"
+#include "sim/physics/model.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::skills {
 

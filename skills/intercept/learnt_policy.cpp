@@ -9,10 +9,9 @@
 #include <stdexcept>
 #include <variant>
 
-#include "learning/episode.h"
-#include "learning/valuefn/value_file.h"
+#include "valuefn/value_file.h"
 #include "skills/intercept/intercept_factory.h"
-#include "worldmodel/physics/control.h"
+#include "sim/physics/control.h"
 
 namespace rc2d::skills {
 
@@ -94,7 +93,7 @@ std::array<double, 6> encodeSim(const SimState& s) {
 double successorValue(const ph::Model& model, const SimState& next, const valuefn::ValueFunction& v) {
     if (next.kickable(model)) return 0.0;
     const auto x = encodeSim(next);
-    return std::clamp(v.evaluate(x), 0.0, double(learn::kMaxEpisodeCycles));
+    return std::clamp(v.evaluate(x), 0.0, double(kInterceptHorizon));
 }
 
 double actionValue(const ph::Model& noise_free, const SimState& s, const LearntAction& a,

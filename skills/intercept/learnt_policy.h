@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "learning/valuefn/intercept_state.h"
-#include "learning/valuefn/kinematic_bound.h"
-#include "learning/valuefn/result.h"
-#include "learning/valuefn/value_function.h"
+#include "valuefn/intercept_state.h"
+#include "valuefn/kinematic_bound.h"
+#include "valuefn/result.h"
+#include "valuefn/value_function.h"
 #include "skills/intercept/intercept_policy.h"
 #include "skills/intercept/sim.h"
 
@@ -58,7 +58,7 @@ valuefn::KinematicParams kinematicParamsOf(const physics::Model& model, int type
 std::array<double, 6> encodeSim(const SimState& s);
 
 /// The value of a successor: 0 when the ball is kickable (episode over), else V clamped to
-/// [0, kMaxEpisodeCycles].
+/// [0, kInterceptHorizon].
 double successorValue(const physics::Model& model, const SimState& next,
                       const valuefn::ValueFunction& v);
 

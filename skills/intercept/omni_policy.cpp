@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "worldmodel/physics/control.h"
+#include "sim/physics/control.h"
 
 namespace rc2d::skills {
 

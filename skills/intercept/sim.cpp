@@ -6,9 +6,9 @@
 #include <cmath>
 #include <span>
 
-#include "worldmodel/physics/control.h"
-#include "worldmodel/physics/formulas.h"
-#include "worldmodel/physics/step.h"
+#include "sim/physics/control.h"
+#include "sim/physics/formulas.h"
+#include "sim/physics/step.h"
 
 namespace rc2d::skills {
 

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "skills/intercept/intercept_policy.h"
-#include "worldmodel/physics/command.h"
-#include "worldmodel/physics/model.h"
-#include "worldmodel/physics/rng.h"
-#include "worldmodel/physics/state.h"
+#include "sim/physics/command.h"
+#include "sim/physics/model.h"
+#include "sim/physics/rng.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::skills {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <variant>
 
-#include "learning/valuefn/grid_value.h"
-#include "learning/valuefn/value_file.h"
+#include "valuefn/grid_value.h"
+#include "valuefn/value_file.h"
 
 namespace rc2d::skills {
 namespace {

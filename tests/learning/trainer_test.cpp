@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "learning/valuefn/value_file.h"
+#include "valuefn/value_file.h"
 
 namespace rc2d::learn {
 namespace {

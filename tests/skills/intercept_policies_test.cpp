@@ -8,7 +8,7 @@
 
 #include "skills/intercept/intercept_factory.h"
 #include "skills/intercept/sim.h"
-#include "worldmodel/physics/control.h"
+#include "sim/physics/control.h"
 
 namespace rc2d::skills {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <variant>
 
-#include "agent/team/formation.h"
+#include "team/formation.h"
 
-namespace rc2d::agent {
+namespace rc2d::team {
 namespace {
 
 TEST(Formation, ConfigFileMatchesTheBuiltInDefault) {
@@ -46,4 +46,4 @@ TEST(Formation, BadFilesGiveAnError) {
 }
 
 }  // namespace
-}  // namespace rc2d::agent
+}  // namespace rc2d::team

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include "agent/team/team_view.h"
+#include "team/team_view.h"
 
-namespace rc2d::agent {
+namespace rc2d::team {
 namespace {
 
 TEST(GameMode, RestartModesFavourTheNamedSide) {
@@ -50,4 +50,4 @@ TEST(GameMode, KickFaultModesMatchPlayerKick) {
 }
 
 }  // namespace
-}  // namespace rc2d::agent
+}  // namespace rc2d::team

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include "agent/team/kick_planner.h"
+#include "team/kick_planner.h"
 #include "team_fixture.h"
 
-namespace rc2d::agent {
+namespace rc2d::team {
 namespace {
 
 using test::defaultModel;
@@ -114,4 +114,4 @@ TEST(KickPlanner, DribblesIntoSpaceAndClearsUnderPressure) {
 }
 
 }  // namespace
-}  // namespace rc2d::agent
+}  // namespace rc2d::team

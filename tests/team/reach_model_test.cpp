@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include "agent/team/reach_model.h"
+#include "team/reach_model.h"
 #include "team_fixture.h"
 
-namespace rc2d::agent {
+namespace rc2d::team {
 namespace {
 
 TEST(ReachModel, DashDistanceFollowsTheServerDashFromRest) {
@@ -69,4 +69,4 @@ TEST(ReachModel, FasterTypeReachesSooner) {
 }
 
 }  // namespace
-}  // namespace rc2d::agent
+}  // namespace rc2d::team

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <variant>
 
-#include "agent/team/team_brain.h"
+#include "team/team_brain.h"
 #include "team_fixture.h"
 
-namespace rc2d::agent {
+namespace rc2d::team {
 namespace {
 
 using test::defaultModel;
@@ -302,4 +302,4 @@ TEST(TeamBrain, OffsideLineIsTheSecondLastDefender) {
 }
 
 }  // namespace
-}  // namespace rc2d::agent
+}  // namespace rc2d::team

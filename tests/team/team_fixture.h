@@ -4,11 +4,11 @@
 
 #include <memory>
 
-#include "agent/team/team_brain.h"
-#include "agent/team/team_view.h"
-#include "worldmodel/physics/model.h"
+#include "team/team_brain.h"
+#include "team/team_view.h"
+#include "sim/physics/model.h"
 
-namespace rc2d::agent::test {
+namespace rc2d::team::test {
 
 /// A model with only type 0 (v19 defaults), built without the physics library.
 inline physics::Model defaultModel() {
@@ -49,4 +49,4 @@ inline TeamBrain makeBrain(const physics::Model& m) {
     return TeamBrain(m, Formation::defaultFormation(), nullptr);
 }
 
-}  // namespace rc2d::agent::test
+}  // namespace rc2d::team::test

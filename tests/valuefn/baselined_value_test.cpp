@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/baselined_value.h"
+#include "valuefn/baselined_value.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "learning/valuefn/mlp_value.h"
-#include "learning/valuefn/value_file.h"
+#include "valuefn/mlp_value.h"
+#include "valuefn/value_file.h"
 
 namespace rc2d::valuefn {
 namespace {

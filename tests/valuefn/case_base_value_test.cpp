@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/case_base_value.h"
+#include "valuefn/case_base_value.h"
 
 #include <gtest/gtest.h>
 

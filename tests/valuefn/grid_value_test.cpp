@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/grid_value.h"
+#include "valuefn/grid_value.h"
 
 #include <gtest/gtest.h>
 

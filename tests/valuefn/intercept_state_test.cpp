@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/intercept_state.h"
+#include "valuefn/intercept_state.h"
 
 #include <gtest/gtest.h>
 

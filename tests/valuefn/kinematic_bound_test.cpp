@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/kinematic_bound.h"
+#include "valuefn/kinematic_bound.h"
 
 #include <gtest/gtest.h>
 

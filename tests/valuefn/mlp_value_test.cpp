@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/mlp_value.h"
+#include "valuefn/mlp_value.h"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
-#include "learning/valuefn/value_file.h"
+#include "valuefn/value_file.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <filesystem>
 
-#include "learning/valuefn/case_base_value.h"
-#include "learning/valuefn/grid_value.h"
-#include "learning/valuefn/mlp_value.h"
+#include "valuefn/case_base_value.h"
+#include "valuefn/grid_value.h"
+#include "valuefn/mlp_value.h"
 
 namespace rc2d::valuefn {
 namespace {

@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "net/protocol/messages.h"
-#include "worldmodel/geom/vec2.h"
-#include "worldmodel/landmarks.h"
+#include "sim/geom/vec2.h"
+#include "sim/pitch/landmarks.h"
+#include "tests/sim/pitch/landmark_names.h"
 
 namespace rc2d::wm::test {
 
@@ -17,23 +18,6 @@ inline double quant(double v, double q) { return std::rint(v / q) * q; }
 /// D = Q(exp(Q(ln(d + EPS), qs)), 0.1)
 inline double seenDist(double d, double qs) {
     return quant(std::exp(quant(std::log(d + 1e-10), qs)), 0.1);
-}
-
-/// Every flag/goal name of the default landmark file.
-inline std::vector<std::string> allLandmarkNames() {
-    std::vector<std::string> n = {"f c", "f c t", "f c b", "f l t", "f l b", "f r t", "f r b",
-                                  "g l", "g r", "f g l t", "f g l b", "f g r t", "f g r b",
-                                  "f p l t", "f p l c", "f p l b", "f p r t", "f p r c", "f p r b",
-                                  "f t 0", "f b 0", "f l 0", "f r 0"};
-    for (const char* side : {"t", "b"})
-        for (const char* lr : {"l", "r"})
-            for (int k = 10; k <= 50; k += 10)
-                n.push_back(std::string("f ") + side + " " + lr + " " + std::to_string(k));
-    for (const char* lr : {"l", "r"})
-        for (const char* tb : {"t", "b"})
-            for (int k = 10; k <= 30; k += 10)
-                n.push_back(std::string("f ") + lr + " " + tb + " " + std::to_string(k));
-    return n;
 }
 
 /// The flags of a see for a player at world `pos` with absolute head direction `head_rad`

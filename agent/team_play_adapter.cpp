@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "agent/team_play_adapter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "net/protocol/messages.h"
+#include "skills/intercept/auto_policy.h"
+#include "skills/intercept/intercept_factory.h"
+
+namespace rc2d::agent {
+// The adapter speaks the team layer's vocabulary throughout (TeamView, Side, roles, ...).
+using namespace rc2d::team;
+
+namespace {
+
+std::string env(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? std::string(v) : std::string();
+}
+
+std::string defaultFormationPath() {
+    const std::string rel = "config/formation.toml";
+    if (std::filesystem::exists(rel)) return rel;
+    // This file is agent/team_play_adapter.cpp: one level below the source tree.
+    const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
+    const auto p = src / rel;
+    return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+Side sideOf(net::Side s) { return s == net::Side::Left ? Side::Left : Side::Right; }
+
+// The type the server gives a player at the first kick-off when no coach substitutes
+// (Stadium::assignPlayerTypes, model §7): the goalie (unum 1 here) the lowest id, then the
+// others in unum order, each id used once (pt_max 1). The belief does not carry other players'
+// types, so this is the best prior for teammates and opponents alike; -1 before kick-off.
+int autoAssignedType(const wm::WorldModel& wm, int unum) {
+    const auto& pp_types = wm.model().types;
+    if (unum < 1 || unum > 11 || pp_types.size() < 11) return -1;
+    if (wm.time() == 0 && wm.playMode() == net::PlayMode::BeforeKickOff) return -1;
+    return unum - 1;
+}
+
+std::unique_ptr<skills::InterceptPolicy> makePolicy(const std::string& spec_text) {
+    if (spec_text.empty() || spec_text == "none") return nullptr;
+    const auto spec = skills::parsePolicySpec(spec_text);
+    if (spec.name == "auto") return skills::makeAutoPolicy(spec.options);
+    return skills::makeInterceptPolicy(spec);
+}
+
+double quantile(std::vector<float> v, double q) {
+    if (v.empty()) return 0.0;
+    const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, q * (v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+}  // namespace
+
+TeamPlayConfig TeamPlayConfig::fromEnvironment() {
+    TeamPlayConfig c;
+    c.formation_path = env("RC2D_FORMATION");
+    if (c.formation_path.empty()) c.formation_path = defaultFormationPath();
+    if (const auto i = env("RC2D_INTERCEPT"); !i.empty()) c.intercept = i;
+    c.stats_dir = env("RC2D_TEAM_STATS");
+    c.enabled = env("RC2D_TEAMPLAY") != "0";
+    return c;
+}
+
+TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
+    TeamView v;
+    v.model = &wm.model();
+    v.time = wm.time();
+    v.side = sideOf(wm.side());
+    v.mode = parseGameMode(net::playModeName(wm.playMode()));
+    // The belief is in the own frame; the view is in the world frame (decide() mirrors back).
+    const auto& me = wm.self();
+    v.self.unum = unum;
+    v.self.pos = wm.toWorld(me.pos);
+    v.self.vel = wm.toWorld(me.vel);
+    v.self.body_rad = wm.toWorldRad(me.body_rad);
+    v.self.neck_rad = me.neck_rad;
+    v.self.stamina = me.stamina;
+    v.self.effort = me.effort;
+    v.self.type_index = me.type;
+    v.self.goalie = wm.goalie();
+    const auto& b = wm.ball();
+    v.ball.known = b.known;
+    v.ball.pos = wm.toWorld(b.pos);
+    v.ball.vel = wm.toWorld(b.vel);
+    v.ball.age = b.cycles_since_seen;
+    for (const auto& p : wm.players()) {
+        PlayerView pv;
+        pv.unum = p.unum;
+        pv.pos = wm.toWorld(p.pos);
+        pv.goalie = p.goalie;
+        pv.age = std::max(0, wm.time() - p.time_seen);
+        pv.type_index = autoAssignedType(wm, p.unum);
+        if (p.teammate) {
+            if (p.unum == unum) continue;
+            v.teammates.push_back(pv);
+        } else {
+            v.opponents.push_back(pv);
+        }
+    }
+    return v;
+}
+
+TeamPlay::TeamPlay(TeamPlayConfig cfg) : cfg_(std::move(cfg)) {
+    // Validate the formation and the intercept spec at start-up (exceptions allowed here).
+    if (!cfg_.formation_path.empty()) {
+        auto f = Formation::load(cfg_.formation_path);
+        if (auto* err = std::get_if<std::string>(&f)) throw std::runtime_error(*err);
+    }
+    (void)makePolicy(cfg_.intercept);
+}
+
+TeamPlay::~TeamPlay() { writeStats(); }
+
+void TeamPlay::refine(const wm::WorldModel& wm, int slot, Decision& d) {
+    if (!cfg_.enabled || !wm.self().localized) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const physics::Model& model = wm.model();
+    if (!brain_ || model_for_ != &model || types_for_ != model.types.size()) {
+        // The model gets its types during the handshake; rebuild the per-type tables then.
+        Formation f = Formation::defaultFormation();
+        if (!cfg_.formation_path.empty()) {
+            auto loaded = Formation::load(cfg_.formation_path);
+            if (auto* ok = std::get_if<Formation>(&loaded)) f = std::move(*ok);
+        }
+        brain_ = std::make_unique<TeamBrain>(model, std::move(f), makePolicy(cfg_.intercept));
+        model_for_ = &model;
+        types_for_ = model.types.size();
+    }
+    unum_ = slot > 0 ? slot : wm.unum();
+    side_ = wm.side() == net::Side::Left ? "l" : "r";
+    const TeamView view = makeTeamView(wm, unum_);
+    const TeamAction a = brain_->decide(view);
+    // Exactly one body command every cycle ((turn 0) when idle), so a missing or doubled
+    // command in the server's text log always means a late datagram.
+    d.commands.body = std::holds_alternative<physics::NoCommand>(a.body)
+                          ? physics::BodyCommand{physics::Turn{0.0}}
+                          : a.body;
+    d.intent = a.intent.data();  // intents are string literals (static storage)
+    ++intents_[std::string(a.intent)];
+
+    // Re-aim the neck for this body command: keep the ball in the view cone next cycle.
+    const auto& me = wm.self();
+    if (wm.ball().known && wm.ball().cycles_since_seen < 20) {
+        double body_next = me.body_rad;
+        if (const auto* t = std::get_if<physics::Turn>(&a.body)) {
+            const auto ti = static_cast<std::size_t>(std::max(0, me.type));
+            const double inertia =
+                ti < model.types.size() ? model.types[ti].inertia_moment : 5.0;
+            body_next += geom::degToRad(t->moment_deg) / (1.0 + inertia * me.vel.norm());
+        }
+        const Vec2 ball_next = wm.ball().pos + wm.ball().vel;
+        const Vec2 rel = ball_next - (me.pos + me.vel);
+        double want = geom::radToDeg(geom::normalizeRad(rel.angleRad() - body_next));
+        want = std::clamp(want, -90.0, 90.0);
+        const double moment = want - geom::radToDeg(me.neck_rad);
+        if (std::abs(moment) >= 1.0) {
+            d.commands.turn_neck_deg = std::clamp(moment, -180.0, 180.0);
+        } else {
+            d.commands.turn_neck_deg.reset();
+        }
+    }
+    const auto dt = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0);
+    times_ms_.push_back(dt.count());
+}
+
+void TeamPlay::writeStats() const {
+    if (cfg_.stats_dir.empty() || times_ms_.empty()) return;
+    nlohmann::json j;
+    j["side"] = side_;
+    j["unum"] = unum_;
+    j["decisions"] = times_ms_.size();
+    j["decision_ms_median"] = quantile(times_ms_, 0.5);
+    j["decision_ms_p99"] = quantile(times_ms_, 0.99);
+    j["decision_ms_max"] = *std::max_element(times_ms_.begin(), times_ms_.end());
+    j["intents"] = intents_;
+    j["intercept"] = cfg_.intercept;
+    std::error_code ec;
+    std::filesystem::create_directories(cfg_.stats_dir, ec);
+    std::ofstream out(cfg_.stats_dir + "/team_" + side_ + "_" + std::to_string(unum_) + ".json");
+    out << j.dump() << "\n";
+    // The raw times, for pooled quantiles over the whole team.
+    std::ofstream raw(cfg_.stats_dir + "/team_" + side_ + "_" + std::to_string(unum_) + ".ms");
+    for (float t : times_ms_) raw << t << "\n";
+}
+
+}  // namespace rc2d::agent

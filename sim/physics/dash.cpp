@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// Dash: Leg::dash (normalisation on receipt), Leg::calcDashAccel and Player::applyDashEffect
+// (rcssserver 19 leg.cpp / player.cpp). Written from the formulas, not copied.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/physics/formulas.h"
+#include "sim/physics/internal.h"
+
+namespace rc2d::physics {
+
+LegDash normalizeLegDash(const params::ServerParams& sp, double power, double dir_deg) {
+    LegDash leg;
+    leg.active = true;
+    // Leg.cpp normalize_dash_power / normalize_dash_angle: clamp, then rint to the step.
+    leg.power = std::clamp(power, sp.min_dash_power, sp.max_dash_power);
+    double dir = std::clamp(dir_deg, sp.min_dash_angle, sp.max_dash_angle);
+    if (sp.dash_angle_step >= kEps) dir = sp.dash_angle_step * std::rint(dir / sp.dash_angle_step);
+    leg.dir_deg = dir;
+    return leg;
+}
+
+double dashDirRate(const params::ServerParams& sp, double dir_deg) {
+    // Leg::calcDashAccel: side rate at 90 deg, interpolated to 1 (front) and back_dash_rate.
+    const double a = std::fabs(dir_deg);
+    const double rate =
+        a > 90.0 ? sp.back_dash_rate - (sp.back_dash_rate - sp.side_dash_rate) * (1.0 - (a - 90.0) / 90.0)
+                 : sp.side_dash_rate + (1.0 - sp.side_dash_rate) * (1.0 - a / 90.0);
+    return std::clamp(rate, 0.0, 1.0);
+}
+
+double slownessFactor(const Model& model, const PlayerState& player) {
+    if (player.pos.y >= 0.0) return 1.0;
+    return player.side == Side::Left ? model.server.slowness_on_top_for_left_team
+                                     : model.server.slowness_on_top_for_right_team;
+}
+
+namespace {
+
+// Leg::calcDashAccel for a leg that gets `consumed` stamina units. An idle leg has power 0 and
+// direction 0, exactly as the server's reset leg.
+Vec2 legAccel(const Model& model, const PlayerState& p, const LegDash& leg, double consumed) {
+    const auto& sp = model.server;
+    const double raw = leg.power < 0.0 ? -consumed : consumed * 2.0;
+    const double power = std::clamp(raw, sp.min_dash_power, sp.max_dash_power);
+    const double dpr = model.types[static_cast<std::size_t>(p.type_index)].dash_power_rate;
+    double mag = std::fabs(p.effort * power * dashDirRate(sp, leg.dir_deg) * dpr);
+    if (p.pos.y < 0.0) mag /= slownessFactor(model, p);
+    Vec2 a = Vec2::polar(mag, detail::normAngle(p.body_rad + leg.dir_deg * kDeg2Rad));
+    if (power < 0.0) a = -a;
+    return a;
+}
+
+}  // namespace
+
+DashEffect dashEffect(const Model& model, const PlayerState& p, const LegDash& left,
+                      const LegDash& right) {
+    DashEffect e;
+    if (!left.active && !right.active) return e;
+    e.counted = true;
+    const LegDash idle{};
+    const LegDash& l = left.active ? left : idle;
+    const LegDash& r = right.active ? right : idle;
+    // Stamina need per leg: half the power forward, twice |power| backwards (both legs at P
+    // cost P in total).
+    double need_l = l.power < 0.0 ? -l.power : l.power * 0.5;
+    double need_r = r.power < 0.0 ? -r.power : r.power * 0.5;
+    double total = need_l + need_r;
+    if (total < 1.0e-5) return e;
+    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    total = std::min(total, p.stamina + type.extra_stamina);
+    // The server's split reuses the already-scaled left share in the right leg's denominator,
+    // so with too little stamina the right leg gets more than its share (fact sheet Q3).
+    need_l = total * need_l / (need_l + need_r);
+    need_r = total * need_r / (need_l + need_r);
+    // A normal (dash P D) fills both legs alike; when the shares are also bit-identical the
+    // two accelerations are too, so one evaluation and omega = 0 give the same doubles.
+    const bool same = l.power == r.power && l.dir_deg == r.dir_deg && need_l == need_r;
+    const Vec2 acc_l = legAccel(model, p, l, need_l);
+    const Vec2 acc_r = same ? acc_l : legAccel(model, p, r, need_r);
+    const Vec2 vel_l = p.vel + acc_l;
+    const Vec2 vel_r = p.vel + acc_r;
+    const Vec2 mean = (vel_r + vel_l) / 2.0;
+    e.accel = mean - p.vel;
+    // Only the left leg is tested for the rotation (the source checks it twice).
+    if (left.active) {
+        e.rotates = true;
+        if (!same) {
+            const Vec2 unit = Vec2::polar(1.0, p.body_rad);
+            e.omega_rad = (unit.dot(vel_l) - unit.dot(vel_r)) / (type.player_size * 2.0);
+        }
+    }
+    e.stamina_cost = total;
+    return e;
+}
+
+Vec2 dashAccel(const Model& model, const PlayerState& player, double power, double dir_deg) {
+    const LegDash leg = normalizeLegDash(model.server, power, dir_deg);
+    return dashEffect(model, player, leg, leg).accel;
+}
+
+namespace detail {
+
+void applyDash(const Model& model, PlayerState& p, const LegDash& left, const LegDash& right,
+               Rng& rng) {
+    const DashEffect e = dashEffect(model, p, left, right);
+    if (!e.counted) return;
+    p.accel += e.accel;
+    if (e.rotates) {
+        // A symmetric dash has omega exactly 0; the server still draws its noise factor then,
+        // but the result is the same, so no random number is spent.
+        const double r = e.omega_rad != 0.0 ? playerRand(model, p) : 0.0;
+        p.pending_body_rad = normAngle(p.body_rad + (1.0 + rng.uniform(-r, r)) * e.omega_rad);
+    }
+    p.stamina = std::max(0.0, p.stamina - e.stamina_cost);
+}
+
+}  // namespace detail
+}  // namespace rc2d::physics

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <numbers>
+
+#include "sim/physics/model.h"
+#include "sim/physics/state.h"
+
+namespace rc2d::physics {
+
+// Constants the server hard-codes (utility.h, serverparam.cpp); not server parameters.
+inline constexpr double kEps = 1.0e-10;                          ///< utility.h EPS
+inline constexpr double kDeg2Rad = std::numbers::pi / 180.0;     ///< the server's DEG2RAD
+inline constexpr double kRad2Deg = 180.0 / std::numbers::pi;     ///< the server's RAD2DEG
+inline constexpr double kPitchHalfLength = 52.5;                 ///< m
+inline constexpr double kPitchHalfWidth = 34.0;                  ///< m
+inline constexpr double kPitchMargin = 5.0;                      ///< m
+inline constexpr double kGoalPostRadius = 0.06;                  ///< m, ServerParam::goalPostRadius
+inline constexpr double kWindWeight = 10000.0;                   ///< ServerParam::WIND_WEIGHT
+inline constexpr double kPenaltyAreaLength = 16.5;               ///< m
+inline constexpr double kPenaltyAreaWidth = 40.32;               ///< m
+
+/// Leg::dash: one leg's stored dash, power clamped to [min_dash_power, max_dash_power], the
+/// direction (deg, relative to the body) clamped and discretised by dash_angle_step.
+LegDash normalizeLegDash(const params::ServerParams& sp, double power, double dir_deg);
+
+/// The dash direction rate of Leg::calcDashAccel: 1 forward, side_dash_rate at +-90 deg,
+/// back_dash_rate at 180, linear in between, clamped to [0, 1]. dir_deg already discretised.
+double dashDirRate(const params::ServerParams& sp, double dir_deg);
+
+/// The outcome of Player::applyDashEffect for the given legs, without its one noise term.
+struct DashEffect {
+    bool counted = false;      ///< some leg dashed (the server's dash_count goes up)
+    Vec2 accel;                ///< m/cycle^2 pushed onto the player
+    bool rotates = false;      ///< the left leg dashed, so the body turns by omega_rad
+    double omega_rad = 0.0;    ///< body rotation before the (1 + U(-r, r)) noise factor
+    double stamina_cost = 0.0; ///< stamina units removed (stamina floors at 0)
+};
+
+/// Player::applyDashEffect for the player's current state (effort, stamina, committed body,
+/// velocity, y for the slowness factor). Pure: the rotation noise is left to the caller.
+DashEffect dashEffect(const Model& model, const PlayerState& player, const LegDash& left,
+                      const LegDash& right);
+
+/// Acceleration (m/cycle^2) of a normal (dash P D) (both legs at P, D) from this state.
+Vec2 dashAccel(const Model& model, const PlayerState& player, double power, double dir_deg);
+
+/// Noise-free Player::turn body change (rad) for (turn moment_deg) at the current speed.
+double turnDeltaRad(const Model& model, const PlayerState& player, double moment_deg);
+
+/// Player::kickableArea: player_size + ball_size + kickable_margin of the player's type (m).
+double kickableArea(const Model& model, const PlayerState& player);
+
+/// Player::ballKickable: |ball - player| <= kickableArea (the edge counts).
+bool ballKickable(const Model& model, const BallState& ball, const PlayerState& player);
+
+/// Player::kick effective power rate: kick_power_rate * (1 - 0.25 dir_diff/pi
+/// - 0.25 dist_ball/kickable_margin), the ball acceleration per power unit (m/cycle^2).
+double kickPowerRate(const Model& model, const BallState& ball, const PlayerState& player);
+
+/// Noise-free ball acceleration (m/cycle^2) of (kick power dir_deg), zero if not kickable.
+Vec2 kickAccel(const Model& model, const BallState& ball, const PlayerState& player,
+               double power, double dir_deg);
+
+/// The player's movement/turn noise rate (Player::M_randp): player_rand, times the team's
+/// prand_factor when team_actuator_noise is on.
+double playerRand(const Model& model, const PlayerState& player);
+
+/// The player's kick/tackle noise rate (Player::M_kick_rand): the type's kick_rand, times the
+/// team's kick_rand_factor when team_actuator_noise is on.
+double kickRand(const Model& model, const PlayerState& player);
+
+/// slowness_on_top_for_{left,right}_team when the player is at y < 0, else 1.
+double slownessFactor(const Model& model, const PlayerState& player);
+
+}  // namespace rc2d::physics

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Private to rc2d::physics: the per-command and per-phase pieces step() is assembled from.
+
+#include <cmath>
+#include <span>
+
+#include "sim/physics/command.h"
+#include "sim/physics/formulas.h"
+#include "sim/physics/rng.h"
+#include "sim/physics/step.h"
+
+namespace rc2d::physics::detail {
+
+/// The server's normalize_angle (utility.h): into [-pi, pi].
+inline double normAngle(double a) {
+    if (std::fabs(a) > 2.0 * std::numbers::pi) a = std::fmod(a, 2.0 * std::numbers::pi);
+    if (a < -std::numbers::pi) a += 2.0 * std::numbers::pi;
+    if (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
+    return a;
+}
+
+/// PVector::r(): sqrt(x^2 + y^2), not std::hypot, so lengths round as in the server.
+inline double len(Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
+
+/// PVector::th(): atan2, 0 for the zero vector.
+inline double heading(Vec2 v) { return (v.x == 0.0 && v.y == 0.0) ? 0.0 : std::atan2(v.y, v.x); }
+
+/// PVector::normalize(l): scale to length l (the zero vector stays zero).
+inline Vec2 withLength(Vec2 v, double l) {
+    const double r = std::sqrt(v.x * v.x + v.y * v.y);
+    return v * (l / std::max(r, kEps));
+}
+
+/// v rotated by -a, x mirrored, rotated back by a: the reflection the server uses for posts
+/// and punches (PVector::rotate twice).
+inline Vec2 reflectAlong(Vec2 v, double a) {
+    Vec2 r = v.rotated(-a);
+    r.x = -r.x;
+    return r.rotated(a);
+}
+
+/// Polar noise polar(U(0, max_r), U(-pi, pi)). When the radius range is narrower than the
+/// server's 1e-10 the draw is skipped: the server would add a vector of length < 5e-11.
+inline Vec2 polarNoise(double max_r, Rng& rng) {
+    if (std::fabs(max_r) < kEps) return {};
+    const double r = rng.uniform(0.0, max_r);
+    return Vec2::polar(r, rng.uniform(-std::numbers::pi, std::numbers::pi));
+}
+
+inline bool kickAllowed(StepMode m) { return m == StepMode::PlayOn || m == StepMode::SetPlay; }
+
+// Command application on receipt (player.cpp).
+void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng);
+void applyTurnNeck(const Model& model, PlayerState& p, double moment_deg);
+void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
+               StepMode mode, Rng& rng, StepEvents& ev);
+void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+                 const Tackle& t, StepMode mode, Rng& rng, StepEvents& ev);
+void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+                const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
+/// Player::move; true if the move was applied (it then fills the leg slots).
+bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+               const Move& mv, StepMode mode, Rng& rng);
+
+/// Player::applyDashEffect with the legs filled from this cycle's command.
+void applyDash(const Model& model, PlayerState& p, const LegDash& left, const LegDash& right,
+               Rng& rng);
+
+/// MPObject::_inc for the ball and for one player (angles committed in between).
+void moveBall(const Model& model, BallState& ball, Rng& rng);
+void movePlayer(const Model& model, PlayerState& p, Rng& rng);
+
+/// Player::updateStamina (v14+ model) and Player::updateCapacity's catch-ban countdown.
+void updateStamina(const Model& model, PlayerState& p);
+
+}  // namespace rc2d::physics::detail

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "sim/geom/vec2.h"
+#include "sim/params/player_type.h"
+#include "sim/params/server_params.h"
+
+namespace rc2d::physics {
+
+/// The constant part of the simulation (MuJoCo's mjModel): server parameters and the player
+/// types, with each type's derived values computed once. Passed to every physics function.
+struct Model {
+    params::ServerParams server = params::ServerParams::v19Defaults();
+    std::vector<params::PlayerType> types;       ///< index = type id
+    std::vector<params::DerivedType> derived;    ///< derived[i] belongs to types[i]
+    /// Weather::init(): the wind vector polar(wind_force, wind_dir) and its random part.
+    /// wind_none gives zero; wind_random (a start-up draw in the server) is not modelled and
+    /// also gives zero. MPObject::wind() is skipped entirely while wind_rand < 1e-10.
+    geom::Vec2 wind;
+    double wind_rand = 0.0;
+
+    /// Model with only type 0 from the given server parameters.
+    static Model withDefaultType(const params::ServerParams& sp);
+    /// Model from explicit types (e.g. the 18 (player_type ...) lines of a handshake).
+    static Model withTypes(const params::ServerParams& sp, std::vector<params::PlayerType> types);
+    /// A copy with every noise source off (ball_rand = player_rand = kick_rand = 0, wind off,
+    /// every type's kick_rand 0): the benchmark's noise-free setting.
+    Model noiseFree() const;
+};
+
+}  // namespace rc2d::physics

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// One server cycle: commands on receipt (Player::parseCommand order of effects), then
+// Stadium::step() (applyLegsEffect, resetCommandFlags, incMovableObjects or
+// turnMovableObjects, the referees' field clamp, updateStamina / updateCapacity).
+#include "sim/physics/step.h"
+
+#include <array>
+#include <cassert>
+#include <cstdint>
+#include <vector>
+#include <type_traits>
+#include <variant>
+
+#include "sim/physics/formulas.h"
+#include "sim/physics/internal.h"
+
+namespace rc2d::physics {
+
+namespace {
+
+// Which command filled the leg slots at receipt (Leg::commandDone order of player.cpp).
+enum class Legs : std::uint8_t { None, FromBody, FromExtra };
+
+// Receipt of one player's commands. The body slot is busy during a tackle freeze; the
+// bipedal dash only checks the legs, which are free every cycle (fact sheet Q1).
+Legs receive(const Model& model, BallState& ball, std::span<PlayerState> players, int i,
+             const PlayerCommands& cmd, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+    PlayerState& p = players[static_cast<std::size_t>(i)];
+    const bool body_free = p.tackle_cycles == 0;
+    bool legs_taken = false;  // turn, tackle, dash and an applied move fill the legs
+    Legs legs = Legs::None;
+    std::visit(
+        [&](const auto& c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, Turn>) {
+                if (body_free) detail::applyTurn(model, p, c, rng);
+                legs_taken = body_free;
+            } else if constexpr (std::is_same_v<T, Kick>) {
+                if (body_free) detail::applyKick(model, ball, i, p, c, mode, rng, ev);
+            } else if constexpr (std::is_same_v<T, Tackle>) {
+                if (body_free) detail::applyTackle(model, ball, players, i, c, mode, rng, ev);
+                legs_taken = body_free;
+            } else if constexpr (std::is_same_v<T, Catch>) {
+                if (body_free) detail::applyCatch(model, ball, players, i, c, mode, referees, rng, ev);
+            } else if constexpr (std::is_same_v<T, Move>) {
+                if (body_free) legs_taken = detail::applyMove(model, ball, players, i, c, mode, rng);
+            } else if constexpr (std::is_same_v<T, Dash>) {
+                // Player::dash checks the body slot, then stores both legs.
+                if (body_free) legs = Legs::FromBody;
+                legs_taken = body_free;
+            } else if constexpr (std::is_same_v<T, BipedalDash>) {
+                legs = Legs::FromBody;
+                legs_taken = true;
+            }
+        },
+        cmd.body);
+    if (!legs_taken && cmd.legs) legs = Legs::FromExtra;
+    if (cmd.turn_neck_deg) detail::applyTurnNeck(model, p, *cmd.turn_neck_deg);
+    return legs;
+}
+
+// The legs a stored dash left for applyDashEffect.
+void storedLegs(const Model& model, const PlayerCommands& cmd, Legs src, LegDash& l, LegDash& r) {
+    l = {};
+    r = {};
+    if (src == Legs::None) return;
+    if (src == Legs::FromBody) {
+        if (const auto* d = std::get_if<Dash>(&cmd.body)) {
+            l = normalizeLegDash(model.server, d->power, d->dir_deg);
+            r = l;
+            return;
+        }
+    }
+    const BipedalDash* b = src == Legs::FromBody ? std::get_if<BipedalDash>(&cmd.body) : &*cmd.legs;
+    if (b == nullptr) return;
+    if (b->left) l = normalizeLegDash(model.server, b->left->power, b->left->dir_deg);
+    if (b->right) r = normalizeLegDash(model.server, b->right->power, b->right->dir_deg);
+}
+
+}  // namespace
+
+StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> players,
+                std::span<const PlayerCommands> commands, Rng& rng, StepInput input) {
+    assert(commands.size() == players.size());
+    assert(!model.types.empty() && "build the Model with withDefaultType/withTypes");
+    StepEvents ev;
+    StepMode mode = input.mode;
+    const std::size_t n = players.size();
+    // Between steps the pending angles equal the committed ones (updateAngle); this also makes
+    // a state written by hand consistent. The collision flags describe this step only.
+    for (auto& p : players) {
+        p.pending_body_rad = p.body_rad;
+        p.pending_neck_rad = p.neck_rad;
+        p.collided_ball = p.collided_player = p.collided_post = false;
+    }
+    // 1. Commands on receipt, in player index order; remember what filled the legs.
+    constexpr std::size_t kInline = 64;
+    std::array<Legs, kInline> legs_inline{};
+    std::vector<Legs> legs_heap;
+    if (n > kInline) legs_heap.resize(n);
+    Legs* legs = n > kInline ? legs_heap.data() : legs_inline.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        legs[i] = receive(model, ball, players, static_cast<int>(i), commands[i], mode, input.referees, rng, ev);
+    }
+    // 2. applyLegsEffect then resetCommandFlags, in index order.
+    for (std::size_t i = 0; i < n; ++i) {
+        PlayerState& p = players[i];
+        if (legs[i] != Legs::None) {
+            LegDash l, r;
+            storedLegs(model, commands[i], legs[i], l, r);
+            detail::applyDash(model, p, l, r, rng);
+        }
+        if (p.tackle_cycles > 0) --p.tackle_cycles;
+    }
+    // 3. Motion.
+    if (mode == StepMode::BeforeKickOff) {
+        // turnMovableObjects: angles commit, players stop, the ball is left alone.
+        for (auto& p : players) {
+            p.body_rad = p.pending_body_rad;
+            p.neck_rad = p.pending_neck_rad;
+            p.vel = {};
+            p.accel = {};
+        }
+    } else {
+        // incMovableObjects shuffles the objects first. Objects do not interact inside _inc,
+        // so the order only decides which random numbers each one gets; the distribution is
+        // the same, and the model keeps index order (ball first) without a shuffle.
+        detail::moveBall(model, ball, rng);
+        for (auto& p : players) detail::movePlayer(model, p, rng);
+        resolveCollisions(model, ball, players, mode, rng);
+        if (ball.holder >= 0 && static_cast<std::size_t>(ball.holder) < n) {
+            // The held ball sits in front of the goalie.
+            const PlayerState& g = players[static_cast<std::size_t>(ball.holder)];
+            const double gs = model.types[static_cast<std::size_t>(g.type_index)].player_size;
+            ball.pos = g.pos + Vec2::polar(gs + model.server.ball_size, g.body_rad);
+        }
+    }
+    if (input.referees) clampPlayersIntoField(players);
+    // 4. Stamina and capacities.
+    for (auto& p : players) detail::updateStamina(model, p);
+    ev.mode_after = mode;
+    return ev;
+}
+
+}  // namespace rc2d::physics

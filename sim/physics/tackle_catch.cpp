@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// Tackle, goalie catch and the player's own (move) on receipt (rcssserver 19 Player::tackle,
+// Player::goalieCatch, Player::move, Stadium::tackleTaken/ballCaught/ballPunched,
+// CatchRef::ballCaught, Referee::inPenaltyArea).
+#include <algorithm>
+#include <cmath>
+
+#include "sim/physics/formulas.h"
+#include "sim/physics/internal.h"
+
+namespace rc2d::physics::detail {
+
+namespace {
+
+const params::PlayerType& typeOf(const Model& model, const PlayerState& p) {
+    return model.types[static_cast<std::size_t>(p.type_index)];
+}
+
+// Referee::inPenaltyArea: the own penalty area grown by the ball size on every side.
+bool inOwnPenaltyArea(Side side, Vec2 pos, double ball_size) {
+    const double half_len = (kPenaltyAreaLength + 2.0 * ball_size) * 0.5;
+    const double half_wid = (kPenaltyAreaWidth + 2.0 * ball_size) * 0.5;
+    const double cx = side == Side::Left ? -kPitchHalfLength + kPenaltyAreaLength / 2.0
+                                         : kPitchHalfLength - kPenaltyAreaLength / 2.0;
+    return pos.x >= cx - half_len && pos.x <= cx + half_len && pos.y >= -half_wid && pos.y <= half_wid;
+}
+
+// RArea(center (l/2, 0), size (l, w)).inArea for the rotated ball position.
+bool inCatchBox(Vec2 r, double length, double width) {
+    return r.x >= 0.0 && r.x <= length && r.y >= -width * 0.5 && r.y <= width * 0.5;
+}
+
+}  // namespace
+
+void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+                 const Tackle& t, StepMode mode, Rng& rng, StepEvents& ev) {
+    const auto& sp = model.server;
+    PlayerState& p = players[static_cast<std::size_t>(index)];
+    // Every attempt freezes the body slot for tackle_cycles.
+    p.tackle_cycles = sp.tackle_cycles;
+    const Vec2 rel = (ball.pos - p.pos).rotated(-p.body_rad);
+    const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
+    if (std::fabs(dist) <= 1.0e-5) return;  // TACKLE_FAULT
+    double exponent = sp.tackle_exponent;
+    bool foul = false;
+    if (t.foul) {
+        // A foul tackle counts only if an opponent can kick the ball.
+        for (const auto& o : players) {
+            if (o.side != p.side && ballKickable(model, ball, o)) {
+                foul = true;
+                exponent = sp.foul_exponent;
+                break;
+            }
+        }
+    }
+    const double fail = std::pow(std::fabs(rel.x) / dist, exponent) +
+                        std::pow(std::fabs(rel.y) / sp.tackle_width, exponent);
+    if (fail >= 1.0) return;                      // TACKLE_FAULT
+    if (!rng.bernoulli(1.0 - fail)) return;       // failed attempt
+    if (mode == StepMode::BeforeKickOff || mode == StepMode::Stopped) return;
+    if (foul) p.tackle_cycles = 0;
+    // v12+ tackle: power from the angle, reduced by the ball's angle in the body frame.
+    const double angle = std::clamp(t.dir_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
+    double eff = (sp.max_back_tackle_power +
+                  (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - std::fabs(angle) / std::numbers::pi)) *
+                 sp.tackle_power_rate;
+    eff *= 1.0 - 0.5 * (std::fabs(heading(rel)) / std::numbers::pi);
+    Vec2 accel = Vec2::polar(eff, angle + p.body_rad);
+    const double pos_rate = 0.5 + 0.5 * (1.0 - fail);
+    const double speed_rate = 0.5 + 0.5 * (detail::len(ball.vel) / (sp.ball_speed_max * sp.ball_decay));
+    const double max_rand = kickRand(model, p) * sp.tackle_rand_factor * 1.0 * (pos_rate + speed_rate);
+    accel += polarNoise(max_rand, rng);
+    ball.holder = -1;
+    ball.accel += accel;
+    ev.kicked = true;
+}
+
+void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+                const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+    const auto& sp = model.server;
+    PlayerState& p = players[static_cast<std::size_t>(index)];
+    if (!p.goalie || p.catch_ban > 0 || mode != StepMode::PlayOn) return;  // CATCH_FAULT
+    p.catch_ban = sp.catch_ban_cycle;  // set before the area test
+    const double dir = std::clamp(c.dir_deg, sp.min_catch_angle, sp.max_catch_angle);
+    const double stretch = typeOf(model, p).catchable_area_l_stretch;
+    const double delta = sp.catchable_area_l * (stretch - 1.0);
+    const double l_max = sp.catchable_area_l + delta;
+    const double l_min = sp.catchable_area_l - delta;
+    const double catch_angle = p.body_rad + std::clamp(dir, sp.minmoment, sp.maxmoment) * kDeg2Rad;
+    const Vec2 r = (ball.pos - p.pos).rotated(-catch_angle);
+    if (!inCatchBox(r, l_max, sp.catchable_area_w)) return;  // fault, not counted
+    bool success = false;
+    if (inCatchBox(r, l_min, sp.catchable_area_w)) {
+        success = rng.bernoulli(sp.catch_probability);
+    } else {
+        double prob = sp.catch_probability - sp.catch_probability * ((r.x - l_min) / (l_max - l_min));
+        success = rng.bernoulli(std::min(std::max(0.0, prob), 1.0));
+    }
+    p.goalie_moves = 0;
+    if (success) {
+        // The goalie steps along the line to the ball until they touch and faces it.
+        Vec2 to_ball = ball.pos - p.pos;
+        const double mag = detail::len(to_ball) - sp.ball_size - typeOf(model, p).player_size;
+        to_ball = withLength(to_ball, mag);
+        p.pos += to_ball;
+        p.pending_body_rad = heading(to_ball);
+        p.vel = {};
+        ev.caught_by = index;
+        // Stadium::ballCaught runs the collision check at once (still play_on).
+        resolveCollisions(model, ball, players, mode, rng);
+        if (referees && inOwnPenaltyArea(p.side, ball.pos, sp.ball_size)) {
+            // CatchRef awards the goalie's free kick: placeBall (vel = accel = 0), held ball.
+            ball.vel = {};
+            ball.accel = {};
+            ball.holder = index;
+            mode = StepMode::SetPlay;
+        }
+        // Outside the area the referee calls catch_fault (a restart not modelled here).
+    } else {
+        // Probabilistic failure: the ball's velocity along the catch axis is reversed.
+        const Vec2 v = reflectAlong(ball.vel, catch_angle);
+        ball.accel += v - ball.vel;
+        ev.punched_by = index;
+    }
+}
+
+bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
+               const Move& mv, StepMode mode, Rng& rng) {
+    const auto& sp = model.server;
+    PlayerState& p = players[static_cast<std::size_t>(index)];
+    const double s = p.side == Side::Left ? 1.0 : -1.0;  // the right team's move is mirrored
+    if (mode == StepMode::BeforeKickOff) {
+        p.pos = {mv.x * s, mv.y * s};
+        resolveCollisions(model, ball, players, mode, rng);
+        return true;
+    }
+    if (mode == StepMode::SetPlay && ball.holder == index) {
+        // Beyond goalie_max_moves the server answers (error too_many_moves) but the command
+        // still counts as done.
+        if (sp.goalie_max_moves < 0 || p.goalie_moves < sp.goalie_max_moves) {
+            p.pos = {mv.x * s, mv.y * s};
+            ++p.goalie_moves;
+        }
+        return true;
+    }
+    return false;
+}
+
+}  // namespace rc2d::physics::detail

@@ -1,0 +1,289 @@
+// SPDX-License-Identifier: MIT
+#include "sim/trace/trace.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sim/physics/formulas.h"
+#include "sim/trace/sexp.h"
+
+namespace rc2d::trace {
+
+namespace {
+
+using nlohmann::json;
+
+// Reads a numeric member; fullstate numbers are always present, so a missing one is an error.
+bool num(const json& obj, const char* key, double& out, std::string& err) {
+    const auto it = obj.find(key);
+    if (it == obj.end() || !it->is_number()) {
+        err = std::string("missing number '") + key + "'";
+        return false;
+    }
+    out = it->get<double>();
+    return true;
+}
+
+bool readPlayer(const json& p, ObservedPlayer& o, std::string& err);
+
+bool readSnapshot(const json& j, Snapshot& s, std::string& err) {
+    if (!j.is_object() || !j.contains("ball") || !j.contains("player")) {
+        err = "snapshot needs 'ball' and 'player'";
+        return false;
+    }
+    const json& b = j["ball"];
+    if (!num(b, "x", s.ball.x, err) || !num(b, "y", s.ball.y, err) || !num(b, "vx", s.ball.vx, err) ||
+        !num(b, "vy", s.ball.vy, err))
+        return false;
+    if (!readPlayer(j["player"], s.player, err)) return false;
+    if (j.contains("others")) {
+        if (!j["others"].is_array()) {
+            err = "'others' must be a list";
+            return false;
+        }
+        for (const auto& oj : j["others"]) {
+            ObservedPlayer o;
+            if (!readPlayer(oj, o, err)) return false;
+            o.left = oj.value("side", "l") != "r";
+            o.unum = oj.value("unum", 0);
+            s.others.push_back(std::move(o));
+        }
+    }
+    return true;
+}
+
+bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
+    if (!p.is_object()) {
+        err = "a player must be an object";
+        return false;
+    }
+    if (!num(p, "x", o.x, err) || !num(p, "y", o.y, err) || !num(p, "vx", o.vx, err) ||
+        !num(p, "vy", o.vy, err) || !num(p, "body", o.body_deg, err) || !num(p, "neck", o.neck_deg, err) ||
+        !num(p, "stamina", o.stamina, err) || !num(p, "effort", o.effort, err) ||
+        !num(p, "recovery", o.recovery, err) || !num(p, "capacity", o.capacity, err))
+        return false;
+    double type = 0;
+    if (!num(p, "type", type, err)) return false;
+    o.type = static_cast<int>(type);
+    if (p.contains("flags") && p["flags"].is_array()) {
+        for (const auto& f : p["flags"]) {
+            if (f.is_string()) o.flags.push_back(f.get<std::string>());
+        }
+    }
+    return true;
+}
+
+std::optional<double> numArg(const detail::Node& n, std::size_t i) {
+    if (i >= n.list.size() || n.list[i].is_list) return std::nullopt;
+    return detail::toNumber(n.list[i].atom);
+}
+
+// One leg of the bipedal dash: (l P D) or (r P D).
+std::optional<physics::Dash> legArg(const detail::Node& n) {
+    if (!n.is_list || n.list.size() != 3) return std::nullopt;
+    const auto p = numArg(n, 1);
+    const auto d = numArg(n, 2);
+    if (!p || !d) return std::nullopt;
+    return physics::Dash{*p, *d};
+}
+
+}  // namespace
+
+Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& texts) {
+    physics::PlayerCommands out;
+    bool body_set = false;
+    for (const auto& text : texts) {
+        const auto node = detail::parseSexp(text);
+        if (!node || !node->is_list || node->list.empty() || node->list[0].is_list) {
+            return Error{0, "unparsable command '" + text + "'"};
+        }
+        const std::string& head = node->list[0].atom;
+        const std::size_t argc = node->list.size() - 1;
+        std::optional<physics::BodyCommand> body;
+        auto bad = [&] { return Error{0, "bad arguments in '" + text + "'"}; };
+        if (head == "turn_neck") {
+            const auto m = numArg(*node, 1);
+            if (!m || argc != 1) return bad();
+            if (!out.turn_neck_deg) out.turn_neck_deg = *m;
+            continue;
+        }
+        if (head == "dash") {
+            if (argc >= 1 && node->list[1].is_list) {
+                physics::BipedalDash bd;
+                for (std::size_t i = 1; i <= argc; ++i) {
+                    const auto& leg = node->list[i];
+                    const auto d = legArg(leg);
+                    if (!d || leg.list[0].atom.empty()) return bad();
+                    if (leg.list[0].atom == "l" && !bd.left) bd.left = d;
+                    else if (leg.list[0].atom == "r" && !bd.right) bd.right = d;
+                    else return bad();
+                }
+                body = bd;
+            } else {
+                const auto p = numArg(*node, 1);
+                const auto d = argc >= 2 ? numArg(*node, 2) : std::optional<double>(0.0);
+                if (!p || !d || argc > 2) return bad();
+                body = physics::Dash{*p, *d};
+            }
+        } else if (head == "turn") {
+            const auto m = numArg(*node, 1);
+            if (!m || argc != 1) return bad();
+            body = physics::Turn{*m};
+        } else if (head == "kick") {
+            const auto p = numArg(*node, 1);
+            const auto d = numArg(*node, 2);
+            if (!p || !d || argc != 2) return bad();
+            body = physics::Kick{*p, *d};
+        } else if (head == "tackle") {
+            const auto d = numArg(*node, 1);
+            if (!d || argc < 1 || argc > 2) return bad();
+            bool foul = false;
+            if (argc == 2) {
+                const std::string& f = node->list[2].atom;
+                foul = (f == "on" || f == "true");
+            }
+            body = physics::Tackle{*d, foul};
+        } else if (head == "catch") {
+            const auto d = numArg(*node, 1);
+            if (!d || argc != 1) return bad();
+            body = physics::Catch{*d};
+        } else if (head == "move") {
+            const auto x = numArg(*node, 1);
+            const auto y = numArg(*node, 2);
+            if (!x || !y || argc != 2) return bad();
+            body = physics::Move{*x, *y};
+        } else {
+            continue;  // say, change_view, pointto, ...: nothing the physics model acts on
+        }
+        if (!body_set) {
+            out.body = *body;
+            body_set = true;
+        } else if (!out.legs && std::holds_alternative<physics::BipedalDash>(*body)) {
+            // A later bipedal dash checks only the legs (fact sheet Q1); step() decides
+            // whether the first command left them free.
+            out.legs = std::get<physics::BipedalDash>(*body);
+        }
+    }
+    return out;
+}
+
+Result<Record> parseRecord(std::string_view json_line, int line) {
+    const json j = json::parse(json_line, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return Error{line, "not a JSON object"};
+    Record r;
+    r.line = line;
+    std::string err;
+    try {
+        r.scenario = j.value("scenario", "");
+        r.case_name = j.value("case", "");
+        r.step = j.value("step", 0);
+        r.cycle = j.value("cycle", 0);
+        r.pmode_after = j.value("pmode_after", "");
+    } catch (const json::exception& e) {
+        return Error{line, std::string("bad header field: ") + e.what()};
+    }
+    if (!j.contains("before") || !readSnapshot(j["before"], r.before, err)) return Error{line, "before: " + err};
+    if (!j.contains("after") || !readSnapshot(j["after"], r.after, err)) return Error{line, "after: " + err};
+    if (j.contains("trainer") && j["trainer"].is_array()) {
+        for (const auto& t : j["trainer"]) {
+            if (!t.is_string()) return Error{line, "trainer entries must be strings"};
+            r.trainer.push_back(t.get<std::string>());
+            const std::string& s = r.trainer.back();
+            if (s.rfind("(move (ball)", 0) == 0) r.trainer_moved_ball = true;
+            if (s.rfind("(move (player", 0) == 0) r.trainer_moved_player = true;
+        }
+    }
+    if (j.contains("command")) {
+        const json& c = j["command"];
+        if (c.is_string()) {
+            if (!c.get<std::string>().empty()) r.command_texts.push_back(c.get<std::string>());
+        } else if (c.is_array()) {
+            for (const auto& x : c) {
+                if (!x.is_string()) return Error{line, "command entries must be strings"};
+                r.command_texts.push_back(x.get<std::string>());
+            }
+        } else {
+            return Error{line, "command must be a string or a list"};
+        }
+    }
+    auto cmds = parseCommands(r.command_texts);
+    if (auto* e = std::get_if<Error>(&cmds)) return Error{line, e->message};
+    r.commands = std::get<physics::PlayerCommands>(cmds);
+    const std::string fs = j.value("fullstate_after", "");
+    r.goalie = fs.find("((p l 1 g ") != std::string::npos || fs.find("((p r 1 g ") != std::string::npos;
+    r.left_side = fs.find("((p r ") == std::string::npos;
+    return r;
+}
+
+Result<Trace> loadTrace(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return Error{0, "cannot open " + path};
+    Trace t;
+    t.path = path;
+    std::string line;
+    int n = 0;
+    bool left_play_on = false;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        auto r = parseRecord(line, n);
+        if (auto* e = std::get_if<Error>(&r)) return *e;
+        auto& rec = std::get<Record>(r);
+        if (rec.pmode_after != "play_on") left_play_on = true;
+        t.records.push_back(std::move(rec));
+    }
+    if (t.records.empty()) return Error{n, "no records in " + path};
+    t.referees = left_play_on;
+    // The meta file names the server's options: coach mode without coach_w_referee removes
+    // the referees (Stadium::init).
+    std::string meta = path;
+    if (meta.size() > 6 && meta.substr(meta.size() - 6) == ".jsonl") {
+        meta = meta.substr(0, meta.size() - 6) + ".meta.json";
+        std::ifstream mf(meta);
+        if (mf) {
+            const json m = json::parse(mf, nullptr, false);
+            if (!m.is_discarded() && m.contains("server_cmdline") && m["server_cmdline"].is_string()) {
+                const std::string cmd = m["server_cmdline"].get<std::string>();
+                const bool coach = cmd.find("server::coach=true") != std::string::npos ||
+                                   cmd.find("server::coach=1") != std::string::npos;
+                const bool with_ref = cmd.find("server::coach_w_referee=true") != std::string::npos ||
+                                      cmd.find("server::coach_w_referee=1") != std::string::npos;
+                t.referees = !coach || with_ref;
+            }
+        }
+    }
+    return t;
+}
+
+std::string handshakePathFor(const std::string& trace_path) {
+    std::string stem = trace_path;
+    if (stem.size() > 6 && stem.substr(stem.size() - 6) == ".jsonl") stem = stem.substr(0, stem.size() - 6);
+    return stem + "_player_handshake.txt";
+}
+
+physics::BallState toBallState(const ObservedBall& b) {
+    physics::BallState s;
+    s.pos = {b.x, b.y};
+    s.vel = {b.vx, b.vy};
+    return s;
+}
+
+physics::PlayerState toPlayerState(const ObservedPlayer& p, bool goalie, bool left_side) {
+    physics::PlayerState s;
+    s.pos = {p.x, p.y};
+    s.vel = {p.vx, p.vy};
+    s.body_rad = p.body_deg * physics::kDeg2Rad;
+    s.neck_rad = p.neck_deg * physics::kDeg2Rad;
+    s.pending_body_rad = s.body_rad;
+    s.pending_neck_rad = s.neck_rad;
+    s.stamina = p.stamina;
+    s.effort = p.effort;
+    s.recovery = p.recovery;
+    s.capacity = p.capacity;
+    s.type_index = p.type;
+    s.goalie = goalie;
+    s.side = left_side ? physics::Side::Left : physics::Side::Right;
+    return s;
+}
+
+}  // namespace rc2d::trace

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# rc2d::team: team play (formation, roles, kick planner, set plays, goalie) on a plain TeamView;
+# no belief, no protocol. agent/team_play_adapter.* feeds it from the world model.
+file(GLOB RC2D_TEAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+rc2d_library(team SOURCES ${RC2D_TEAM_SOURCES} PUBLIC_LINK rc2d::skills rc2d::physics rc2d::geom
+             PRIVATE_LINK tomlplusplus::tomlplusplus)

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: MIT
+#include "team/kick_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rc2d::team {
+namespace {
+
+constexpr int kHorizon = 50;
+
+const params::PlayerType& typeOf(const physics::Model& m, int idx) {
+    static const params::PlayerType kDefault{};
+    if (idx < 0 || idx >= static_cast<int>(m.types.size())) {
+        return m.types.empty() ? kDefault : m.types[0];
+    }
+    return m.types[static_cast<size_t>(idx)];
+}
+
+bool inTheirPenaltyArea(Vec2 p, double goal_x) {
+    return std::abs(p.y) < 20.16 && std::abs(goal_x - p.x) < 16.5 && p.x * goal_x > 0;
+}
+
+bool inOwnPenaltyArea(Vec2 p) { return p.x < -36.0 && std::abs(p.y) < 20.16; }
+
+bool insidePitch(Vec2 p, double margin) {
+    return std::abs(p.x) < 52.5 - margin && std::abs(p.y) < 34.0 - margin;
+}
+
+}  // namespace
+
+Mover moverOf(const ReachModel& rm, const PlayerView& p, bool goalie_area) {
+    Mover m;
+    m.pos = p.pos;
+    m.vel = p.vel;
+    m.body_rad = p.body_rad;
+    m.type_index = p.type_index < 0 ? 0 : p.type_index;
+    if (p.goalie && goalie_area) {
+        const auto& t = typeOf(rm.model(), m.type_index);
+        m.reach_radius = params::deriveType(rm.model().server, t).catchable_area_max;
+    }
+    return m;
+}
+
+Mover moverOf(const SelfView& s) {
+    Mover m;
+    m.pos = s.pos;
+    m.vel = s.vel;
+    m.body_rad = s.body_rad;
+    m.type_index = s.type_index;
+    return m;
+}
+
+double KickPlanner::kickRate(const SelfView& self, const BallView& ball) const {
+    const auto& model = reach_->model();
+    const auto& t = typeOf(model, self.type_index);
+    const Vec2 rel = ball.pos - self.pos;
+    const double dir_diff = std::abs(geom::normalizeRad(rel.angleRad() - self.body_rad));
+    const double dist_ball =
+        std::max(0.0, rel.norm() - t.player_size - model.server.ball_size);
+    // Player::kick (model §5.1).
+    const double f = 1.0 - 0.25 * dir_diff / geom::kPi - 0.25 * dist_ball / t.kickable_margin;
+    return t.kick_power_rate * std::max(0.0, f);
+}
+
+double KickPlanner::maxSpeedTowards(const SelfView& self, const BallView& ball,
+                                    double dir_rad) const {
+    const auto& sp = reach_->model().server;
+    const double a_max = std::min(kickRate(self, ball) * sp.maxpower, sp.ball_accel_max);
+    const Vec2 u = Vec2::polar(1.0, dir_rad);
+    const double uv = u.dot(ball.vel);
+    // Largest s with |s u - v| <= a_max.
+    const double disc = uv * uv - ball.vel.squaredNorm() + a_max * a_max;
+    if (disc < 0.0) return 0.0;
+    return std::clamp(uv + std::sqrt(disc), 0.0, sp.ball_speed_max);
+}
+
+std::optional<physics::Kick> KickPlanner::kickFor(const SelfView& self, const BallView& ball,
+                                                  Vec2 desired_vel) const {
+    const auto& sp = reach_->model().server;
+    const Vec2 accel = desired_vel - ball.vel;
+    const double rate = kickRate(self, ball);
+    if (rate <= 0.0) return std::nullopt;
+    const double power = accel.norm() / rate;
+    if (power > sp.maxpower * 1.0001 || accel.norm() > sp.ball_accel_max * 1.0001) {
+        return std::nullopt;
+    }
+    const double dir = geom::radToDeg(geom::normalizeRad(accel.angleRad() - self.body_rad));
+    return physics::Kick{std::min(power, sp.maxpower), dir};
+}
+
+std::optional<int> KickPlanner::opponentsReach(const TeamView& v, const BallPath& path,
+                                               int horizon, double extra_radius) const {
+    std::optional<int> best;
+    for (const auto& o : v.opponents) {
+        Mover m = moverOf(*reach_, o, inTheirPenaltyArea(o.pos, 52.5) || o.goalie);
+        m.reach_radius = reach_->reachRadius(m) + extra_radius + 0.1 * std::min(o.age, 10);
+        const auto t = reach_->cyclesToBall(m, path, best ? std::min(*best, horizon) : horizon);
+        if (t && (!best || *t < *best)) best = t;
+    }
+    return best;
+}
+
+bool KickPlanner::fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const {
+    for (const auto& o : v.opponents) {
+        if (o.goalie) continue;
+        Mover m = moverOf(*reach_, o, false);
+        m.reach_radius = reach_->reachRadius(m) + 0.1 * std::min(o.age, 10);
+        if (reach_->cyclesToBall(m, path, horizon)) return true;
+    }
+    return false;
+}
+
+std::optional<KickPlan> KickPlanner::planFor(const TeamView& v, Vec2 target, double speed,
+                                             KickKind kind) const {
+    const Vec2 dir = target - v.ball.pos;
+    const Vec2 vel = Vec2::polar(speed, dir.angleRad());
+    const auto cmd = kickFor(v.self, v.ball, vel);
+    if (!cmd) return std::nullopt;
+    KickPlan p;
+    p.kind = kind;
+    p.target = target;
+    p.first_speed = speed;
+    p.command = *cmd;
+    return p;
+}
+
+std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptions& o) const {
+    if (!o.allow_shoot) return std::nullopt;
+    const double gx = o.goal_x;
+    if (std::abs(gx - v.ball.pos.x) > 32.0) return std::nullopt;  // too far for a 3 m/cycle ball
+    // Close to the goal a shot that defenders can only reach late is still likely to score
+    // (they must also control it): the fallback is the target they reach latest.
+    const bool close = (Vec2{gx, 0.0} - v.ball.pos).norm() < o.close_shot_dist;
+    std::optional<KickPlan> best, fallback;
+    int fallback_t = -1;
+    for (double y = -6.3; y <= 6.3 + 1e-9; y += 0.9) {
+        const Vec2 target{gx, y};
+        const double dir = (target - v.ball.pos).angleRad();
+        const double s = maxSpeedTowards(v.self, v.ball, dir);
+        if (s < 1.5) continue;
+        const BallPath path{v.ball.pos, Vec2::polar(s, dir)};
+        // The shot must cross the line before it rolls out of steam.
+        int t_goal = -1;
+        for (int t = 1; t <= kHorizon; ++t) {
+            const Vec2 b = path.at(t, reach_->ballDecay());
+            if (std::abs(b.x) > 52.585) {
+                t_goal = t;
+                break;
+            }
+        }
+        if (t_goal < 0) continue;
+        // A shot is fast: only the belief error of the opponents' positions (their age) is
+        // added, not the general safety radius of passes.
+        const auto opp = opponentsReach(v, path, t_goal, 0.0);
+        if (opp) {
+            // Only the goalie can stop it: from close range that is still a likely goal (a
+            // ball at 2+ m/cycle near the post is rarely caught). Prefer the shot the goalie
+            // reaches latest.
+            if (close && *opp > fallback_t && !fieldPlayersReach(v, path, t_goal)) {
+                if (auto plan = planFor(v, target, s, KickKind::Shoot)) {
+                    fallback = plan;
+                    fallback_t = *opp;
+                    fallback->margin = *opp - t_goal;
+                }
+            }
+            continue;
+        }
+        // Safer shots are further from the nearest defender's reach: use the closest opponent
+        // distance to the path's midpoint as a tie-breaker, and prefer the far post.
+        double clearance = 100.0;
+        for (const auto& op : v.opponents) {
+            for (int t = 1; t < t_goal; ++t) {
+                clearance = std::min(clearance, (path.at(t, reach_->ballDecay()) - op.pos).norm() -
+                                                    0.8 * t);
+            }
+        }
+        auto plan = planFor(v, target, s, KickKind::Shoot);
+        if (!plan) continue;
+        plan->score = clearance - 0.05 * t_goal;
+        plan->margin = 99;
+        if (!best || plan->score > best->score) best = plan;
+    }
+    return best ? best : fallback;
+}
+
+std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptions& o) const {
+    std::optional<KickPlan> best;
+    const double decay = reach_->ballDecay();
+    static constexpr Vec2 kOffsets[] = {{0, 0}, {3, 0}, {6, 0}, {2, -3}, {2, 3}};
+    for (const auto& tm : v.teammates) {
+        if (tm.age > 8 || tm.unum == v.self.unum) continue;
+        if (tm.pos.x > o.offside_x) continue;  // offside at the moment of the pass
+        const double d0 = (tm.pos - v.ball.pos).norm();
+        if (d0 < 4.0 || d0 > 40.0) continue;
+        for (Vec2 off : kOffsets) {
+            const Vec2 target = tm.pos + off;
+            if (!insidePitch(target, 1.5)) continue;
+            if (inOwnPenaltyArea(target) && !tm.goalie) continue;
+            if (tm.goalie) continue;  // never pass to our goalie (back_pass rule)
+            if (o.ball_must_leave_penalty_area && inOwnPenaltyArea(target)) continue;
+            const double d = (target - v.ball.pos).norm();
+            // Arrive with a controllable speed: total travel = (v0 - v_end)/(1-decay).
+            const double v_end = std::clamp(0.3 + 0.02 * d, 0.4, 1.0);
+            const double dir = (target - v.ball.pos).angleRad();
+            const double v_max = maxSpeedTowards(v.self, v.ball, dir);
+            const double v0 = std::min(v_end + d * (1.0 - decay), v_max);
+            if (v0 / (1.0 - decay) < d + 0.5) continue;  // cannot get there
+            const BallPath path{v.ball.pos, Vec2::polar(v0, dir)};
+            Mover rm = moverOf(*reach_, tm, false);
+            const auto recv = reach_->cyclesToBall(rm, path, kHorizon);
+            if (!recv || *recv < 2) continue;
+            const auto opp = opponentsReach(v, path, *recv + 6, o.opponent_extra_radius);
+            const int margin = opp ? *opp - *recv : 20;
+            if (margin < o.pass_safety_cycles) continue;
+            const Vec2 recv_pt = path.at(*recv, decay);
+            if (o.ball_must_leave_penalty_area && inOwnPenaltyArea(recv_pt)) continue;
+            double nearest = 30.0;
+            for (const auto& op : v.opponents) nearest = std::min(nearest, (op.pos - recv_pt).norm());
+            auto plan = planFor(v, target, v0, KickKind::Pass);
+            if (!plan) continue;
+            plan->receiver = tm.unum;
+            plan->margin = margin;
+            plan->target = recv_pt;
+            plan->score = recv_pt.x + 0.8 * std::min(margin, 8) + 0.4 * std::min(nearest, 10.0) -
+                          0.05 * *recv;
+            if (!best || plan->score > best->score) best = plan;
+        }
+    }
+    return best;
+}
+
+std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOptions& o) const {
+    std::optional<KickPlan> best;
+    const double decay = reach_->ballDecay();
+    const Vec2 goal{o.goal_x, 0.0};
+    const double to_goal = (goal - v.ball.pos).angleRad();
+    for (int k = -6; k <= 6; ++k) {
+        const double dir = geom::normalizeRad(to_goal + geom::degToRad(15.0 * k));
+        for (double speed : {0.55, 0.8}) {
+            if (maxSpeedTowards(v.self, v.ball, dir) < speed) continue;
+            const BallPath path{v.ball.pos, Vec2::polar(speed, dir)};
+            if (!insidePitch(path.at(10, decay), 1.0)) continue;
+            // Our own chase: one cycle later than the kick, the body still as it is now.
+            Mover me = moverOf(v.self);
+            const BallPath after{path.at(1, decay), path.vel * decay};
+            const auto mine = reach_->cyclesToBall(me, after, 20);
+            if (!mine) continue;
+            const auto opp = opponentsReach(v, path, *mine + 5, o.opponent_extra_radius);
+            const int margin = opp ? *opp - (*mine + 1) : 20;
+            if (margin < 2) continue;
+            auto plan = planFor(v, path.at(*mine + 1, decay), speed, KickKind::Dribble);
+            if (!plan) continue;
+            plan->margin = margin;
+            const Vec2 end = plan->target;
+            // Progress towards the goal, safety, and a mild preference for facing the goal.
+            plan->score = -(goal - end).norm() + 0.5 * std::min(margin, 6) - 0.2 * std::abs(k);
+            if (!best || plan->score > best->score) best = plan;
+        }
+    }
+    return best;
+}
+
+KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
+    KickPlan best;
+    bool have = false;
+    const Vec2 goal{o.goal_x, 0.0};
+    const double to_goal = (goal - v.ball.pos).angleRad();
+    for (int k = -5; k <= 5; ++k) {
+        const double dir = geom::normalizeRad(to_goal + geom::degToRad(15.0 * k));
+        const double s = maxSpeedTowards(v.self, v.ball, dir);
+        if (s < 0.3) continue;
+        const BallPath path{v.ball.pos, Vec2::polar(s, dir)};
+        const auto opp = opponentsReach(v, path, kHorizon, 0.0);
+        const int t_opp = opp ? *opp : kHorizon + 10;
+        const Vec2 end = path.at(std::min(t_opp, 30), reach_->ballDecay());
+        double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x - 0.3 * std::abs(k);
+        if (!insidePitch(end, 0.0)) score -= 8.0;  // a throw-in for them
+        auto plan = planFor(v, v.ball.pos + Vec2::polar(20.0, dir), s, KickKind::Clear);
+        if (!plan) continue;
+        plan->score = score;
+        plan->margin = t_opp;
+        if (!have || plan->score > best.score) {
+            best = *plan;
+            have = true;
+        }
+    }
+    if (!have) {
+        // The ball's own velocity dominates: kick at full power straight towards the goal
+        // direction; the server clamps what it cannot do.
+        best.kind = KickKind::Clear;
+        best.target = goal;
+        best.command = physics::Kick{
+            reach_->model().server.maxpower,
+            geom::radToDeg(geom::normalizeRad(to_goal - v.self.body_rad))};
+    }
+    return best;
+}
+
+KickPlan KickPlanner::choose(const TeamView& v, const KickOptions& o) const {
+    if (auto s = bestShot(v, o)) return *s;
+    const auto pass = bestPass(v, o);
+    const auto drib = bestDribble(v, o);
+    if (pass && drib) {
+        // A dribble only beats a pass that gains little ground.
+        const double pass_gain = pass->target.x - v.ball.pos.x;
+        const double drib_gain = drib->target.x - v.ball.pos.x;
+        if (drib_gain + 2.0 >= pass_gain || (pass->margin < 3 && drib->margin >= 4)) return *drib;
+        return *pass;
+    }
+    if (pass) return *pass;
+    if (drib) return *drib;
+    return clearance(v, o);
+}
+
+}  // namespace rc2d::team

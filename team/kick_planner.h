@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "team/reach_model.h"
+#include "team/team_view.h"
+#include "sim/physics/command.h"
+
+namespace rc2d::team {
+
+/// What the player does with a kickable ball.
+enum class KickKind { Shoot, Pass, Dribble, Clear };
+
+/// One evaluated kick: where the ball should go and the command that sends it there.
+struct KickPlan {
+    KickKind kind = KickKind::Clear;
+    Vec2 target;               ///< m, own frame (receive point, goal point, dribble point)
+    double first_speed = 0.0;  ///< m/cycle, ball speed right after the kick
+    int receiver = 0;          ///< unum for passes, 0 otherwise
+    int margin = 0;            ///< cycles the nearest opponent is later than us (big = safe)
+    double score = 0.0;        ///< higher is better, comparable within one kind
+    physics::Kick command;
+};
+
+/// Options of the kick evaluation (defaults are what the team plays with).
+struct KickOptions {
+    double goal_x = 52.5;          ///< m, the goal line we attack (own frame; -52.5 in some
+                                   ///< penalty shoot-outs)
+    double opponent_extra_radius = 0.5;  ///< m added to opponents' reach: belief errors
+    int pass_safety_cycles = 1;    ///< receiver must be this many cycles before opponents
+    double offside_x = 52.5;       ///< m, receivers beyond this are offside (own frame)
+    bool allow_shoot = true;       ///< false in indirect free kicks
+    bool ball_must_leave_penalty_area = false;  ///< goal kicks
+    double close_shot_dist = 18.0;  ///< m from the goal centre: shoot if only the goalie can
+                                    ///< reach the shot
+};
+
+/// Kick maths and the evaluation of shots, passes and dribbles over an own-frame TeamView.
+/// Pure and deterministic; it predicts every player with the cheap ReachModel.
+class KickPlanner {
+public:
+    explicit KickPlanner(const ReachModel& reach) : reach_(&reach) {}
+
+    /// The kick acceleration per power unit for this self/ball geometry (Player::kick:
+    /// kick_power_rate * (1 - 0.25 dir_diff/pi - 0.25 dist_ball/kickable_margin)).
+    double kickRate(const SelfView& self, const BallView& ball) const;
+    /// The largest ball speed (m/cycle) one kick can give in direction dir_rad, capped at
+    /// ball_speed_max; 0 when the current ball velocity cannot be overcome.
+    double maxSpeedTowards(const SelfView& self, const BallView& ball, double dir_rad) const;
+    /// The kick that makes the ball's next velocity `desired_vel`, if reachable in one kick.
+    std::optional<physics::Kick> kickFor(const SelfView& self, const BallView& ball,
+                                         Vec2 desired_vel) const;
+
+    /// The best shot on goal that no opponent can intercept, if any.
+    std::optional<KickPlan> bestShot(const TeamView& v, const KickOptions& o) const;
+    /// The best safe pass to a teammate, if any.
+    std::optional<KickPlan> bestPass(const TeamView& v, const KickOptions& o) const;
+    /// The best dribble kick (a short kick ahead that we reach first), if any.
+    std::optional<KickPlan> bestDribble(const TeamView& v, const KickOptions& o) const;
+    /// A hard kick away from danger (always possible unless the ball is not kickable).
+    KickPlan clearance(const TeamView& v, const KickOptions& o) const;
+    /// The plan the player carries out: shoot, else pass, else dribble, else clear.
+    KickPlan choose(const TeamView& v, const KickOptions& o) const;
+
+    /// Earliest cycle any opponent reaches the path (extra radius added), nullopt if none.
+    std::optional<int> opponentsReach(const TeamView& v, const BallPath& path, int horizon,
+                                      double extra_radius) const;
+
+private:
+    /// True when an opponent other than the goalie reaches the path within horizon.
+    bool fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const;
+    std::optional<KickPlan> planFor(const TeamView& v, Vec2 target, double speed,
+                                    KickKind kind) const;
+
+    const ReachModel* reach_;
+};
+
+/// The mover of a view player (type, goalie reach radius inside its penalty area).
+Mover moverOf(const ReachModel& rm, const PlayerView& p, bool opponent_side_goalie_area);
+/// The mover of self.
+Mover moverOf(const SelfView& s);
+
+}  // namespace rc2d::team

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+#include "team/reach_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rc2d::team {
+namespace {
+
+// The ball is out when it leaves the pitch by more than its radius (TouchRef, model §1.6).
+bool outOfPitch(Vec2 p) { return std::abs(p.x) > 52.585 || std::abs(p.y) > 34.085; }
+
+// A body within this of the target direction dashes without turning first: agents re-aim
+// with small dash directions and the loss is a fraction of a cycle.
+constexpr double kFreeAngleRad = geom::degToRad(15.0);
+
+}  // namespace
+
+Vec2 BallPath::at(int t, double decay) const {
+    // Geometric series of the decayed velocity (MPObject::_inc, no noise).
+    const double f = (1.0 - std::pow(decay, t)) / (1.0 - decay);
+    return pos + vel * f;
+}
+
+ReachModel::ReachModel(const physics::Model& model)
+    : model_(&model), ball_decay_(model.server.ball_decay) {
+    const auto& sp = model.server;
+    std::vector<params::PlayerType> types = model.types;
+    if (types.empty()) types.push_back(params::PlayerType::defaultType(sp));
+    for (const auto& t : types) {
+        const auto d = params::deriveType(sp, t);
+        std::vector<double> dist(kMaxCycles + 1, 0.0);
+        // Player::dash + MPObject::_inc: v += a (clamped to speed max), pos += v, v *= decay.
+        const double accel = std::min(sp.max_dash_power * t.dash_power_rate * t.effort_max,
+                                      sp.player_accel_max);
+        double v = 0.0, x = 0.0;
+        for (int n = 1; n <= kMaxCycles; ++n) {
+            v = std::min(v + accel, t.player_speed_max);
+            x += v;
+            v *= t.player_decay;
+            dist[n] = x;
+        }
+        dash_dist_.push_back(std::move(dist));
+        kickable_.push_back(d.kickable_area);
+        decay_.push_back(t.player_decay);
+        inertia_.push_back(t.inertia_moment);
+    }
+}
+
+int ReachModel::typeIndex(int t) const {
+    if (t < 0 || t >= static_cast<int>(dash_dist_.size())) return 0;
+    return t;
+}
+
+double ReachModel::dashDistance(int type_index, int n) const {
+    n = std::clamp(n, 0, kMaxCycles);
+    return dash_dist_[typeIndex(type_index)][n];
+}
+
+double ReachModel::reachRadius(const Mover& m) const {
+    return m.reach_radius > 0.0 ? m.reach_radius : kickable_[typeIndex(m.type_index)];
+}
+
+namespace {
+
+// Whether mover m can be within tol of target after n cycles (turns first, then dashes).
+bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, double inertia,
+              Vec2 target, double tol, int n) {
+    // Drift of the current velocity over n cycles.
+    const double drift = (1.0 - std::pow(decay, n)) / (1.0 - decay);
+    const Vec2 start = m.pos + m.vel * drift;
+    const Vec2 to = target - start;
+    const double dist = to.norm() - tol;
+    if (dist <= 0.0) return true;
+    int turns = 0;
+    if (dist > 0.5) {
+        if (m.body_rad) {
+            const double diff = std::abs(geom::normalizeRad(to.angleRad() - *m.body_rad));
+            const double free = kFreeAngleRad + std::atan2(tol, to.norm());
+            if (diff > free) {
+                // Player::turn: actual moment = moment / (1 + inertia * speed).
+                const double max_turn = geom::kPi / (1.0 + inertia * m.vel.norm());
+                turns = diff - free <= max_turn ? 1 : 2;
+            }
+        } else {
+            turns = 1;
+        }
+    }
+    if (n - turns <= 0) return false;
+    return rm.dashDistance(ti, n - turns) >= dist;
+}
+
+}  // namespace
+
+int ReachModel::cyclesToPoint(const Mover& m, Vec2 target, double tolerance) const {
+    const int ti = typeIndex(m.type_index);
+    for (int n = 0; n <= kMaxCycles; ++n) {
+        if (canReach(*this, m, ti, decay_[ti], inertia_[ti], target, tolerance, n)) return n;
+    }
+    return kMaxCycles + 1;
+}
+
+std::optional<int> ReachModel::cyclesToBall(const Mover& m, const BallPath& ball,
+                                            int horizon) const {
+    const int ti = typeIndex(m.type_index);
+    const double r = reachRadius(m);
+    horizon = std::min(horizon, kMaxCycles);
+    for (int t = 0; t <= horizon; ++t) {
+        const Vec2 b = ball.at(t, ball_decay_);
+        if (outOfPitch(b)) return std::nullopt;
+        if (canReach(*this, m, ti, decay_[ti], inertia_[ti], b, r, t)) return t;
+    }
+    return std::nullopt;
+}
+
+}  // namespace rc2d::team

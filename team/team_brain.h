@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "team/formation.h"
+#include "team/kick_planner.h"
+#include "team/reach_model.h"
+#include "team/team_view.h"
+#include "skills/intercept/intercept_policy.h"
+
+namespace rc2d::team {
+
+/// Tunables of the team play (defaults are what rc2d plays with).
+struct TeamOptions {
+    skills::ActionSet intercept_actions = skills::ActionSet::Classic;
+    int setplay_wait_cycles = 12;   ///< our taker waits this long for teammates to position
+    int goalie_hold_cycles = 15;    ///< the goalie holds a caught ball this long before kicking
+    int max_ball_age = 20;          ///< older ball beliefs make the player search, not chase
+};
+
+/// What one player remembers between cycles (everything else comes from the view).
+struct BrainMemory {
+    GameMode mode;                 ///< the mode seen last cycle
+    int mode_start_time = 0;       ///< cycle the current mode began
+    int mode_cycles = 0;           ///< decide() calls since the mode began (time stops in some modes)
+    int last_catch_time = -1000;   ///< our last catch attempt (catch_ban_cycle)
+    int setplay_kick_time = -1000; ///< when we took a set play (free_kick_fault guard)
+    std::optional<bool> last_touch_ours;  ///< who touched the ball last (back_pass guard)
+    bool have_prev_ball = false;
+    Vec2 prev_ball_vel;
+    int prev_time = -1;
+};
+
+/// The per-cycle team decision for one player: formation, kick-off positioning, interception
+/// when it is its team's fastest, shooting/passing/dribbling, goalie play and every set play.
+/// decide() takes a world-frame view and works internally in the team's own frame.
+class TeamBrain {
+public:
+    /// intercept may be null: the brain then runs to the cheap model's interception point.
+    TeamBrain(const physics::Model& model, Formation formation,
+              std::unique_ptr<skills::InterceptPolicy> intercept, TeamOptions options = {});
+
+    /// This cycle's body command for the player described by `world_view`.
+    TeamAction decide(const TeamView& world_view);
+
+    const BrainMemory& memory() const { return memory_; }
+    const Formation& formation() const { return formation_; }
+
+private:
+    const physics::Model* model_;
+    ReachModel reach_;
+    KickPlanner planner_;
+    Formation formation_;
+    std::unique_ptr<skills::InterceptPolicy> intercept_;
+    TeamOptions options_;
+    BrainMemory memory_;
+};
+
+/// Mirrors a world-frame view of the right team into its own frame (we attack +x): positions
+/// and velocities negated, absolute angles turned by pi. The left team's view is unchanged.
+TeamView toOwnFrame(const TeamView& world);
+
+/// The x (own frame) beyond which a teammate is offside: the second-last opponent or the ball,
+/// whichever is further forward, never less than 0 (rcssserver OffsideRef).
+double offsideLineX(const TeamView& own);
+
+}  // namespace rc2d::team
