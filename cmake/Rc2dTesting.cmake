@@ -9,6 +9,10 @@ function(rc2d_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # Test helpers are included as "tests/<layer>/<helper>.h"; tests see library headers only
+  # through the layers they link, like any other target.
+  rc2d_include_root(rc2d_tests tests root)
+  target_include_directories(${name} PRIVATE ${root})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                         rc2d::warnings rc2d::sanitize)
   target_compile_definitions(${name} PRIVATE
