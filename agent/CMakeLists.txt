@@ -13,6 +13,8 @@ endforeach()
 
 file(GLOB RC2D_AGENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 rc2d_library(agent SOURCES ${RC2D_AGENT_SOURCES} PUBLIC_LINK ${RC2D_AGENT_LINK})
+# The team adapter's default formation (config/) when the working directory is not the repository.
+target_compile_definitions(rc2d_agent PRIVATE RC2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB RC2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(rc2d ${RC2D_COMMAND_SOURCES})

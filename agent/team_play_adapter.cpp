@@ -30,9 +30,8 @@ std::string env(const char* name) {
 std::string defaultFormationPath() {
     const std::string rel = "config/formation.toml";
     if (std::filesystem::exists(rel)) return rel;
-    // This file is agent/team_play_adapter.cpp: one level below the source tree.
-    const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
-    const auto p = src / rel;
+    // The source tree from the build, not from __FILE__: ccache's base_dir makes __FILE__ relative.
+    const auto p = std::filesystem::path(RC2D_SOURCE_DIR) / rel;
     return std::filesystem::exists(p) ? p.string() : std::string();
 }
 

@@ -19,8 +19,8 @@ namespace skills = rc2d::skills;
 
 const std::vector<learn::Situation>& situations() {
     static const std::vector<learn::Situation> set = [] {
-        // The repository root from this file's path (bench/ is one level below it).
-        const auto root = std::filesystem::path(__FILE__).parent_path().parent_path();
+        // The repository root from the build (ccache's base_dir makes __FILE__ relative).
+        const auto root = std::filesystem::path(RC2D_SOURCE_DIR);
         auto s = learn::readSituations((root / "config/benchmark/intercept_1000.jsonl").string());
         return s.ok() ? s.situations
                       : learn::generateSituations(1000, 1, rc2d::params::ServerParams::v19Defaults());

@@ -183,9 +183,8 @@ std::string defaultLearntModelPath() {
     if (const char* env = std::getenv("RC2D_LEARNT_MODEL"); env && *env) return env;
     const std::string rel = "models/learnt_intercept.rc2dv";
     if (std::filesystem::exists(rel)) return rel;
-    // This file is skills/intercept/learnt_policy.cpp: three levels below the source tree.
-    const auto src = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-    return (src / rel).string();
+    // The source tree from the build, not from __FILE__: ccache's base_dir makes __FILE__ relative.
+    return (std::filesystem::path(RC2D_SOURCE_DIR) / rel).string();
 }
 
 LearntPolicy::LearntPolicy(std::shared_ptr<const valuefn::ValueFunction> v, LearntActionConfig cfg)
