@@ -95,6 +95,16 @@ def num(v):
     return rs.literal(v)
 
 
+def anchor(s):
+    """Trainer moves that put the ball and the player exactly where the last fullstate printed
+    them. Used before a kick or tackle in a chain: those act on the positions and would
+    otherwise inherit the 6-digit print rounding of the player's position, which simcheck's
+    ball tolerance does not allow for."""
+    me, b = s.mine(), s.fs["ball"]
+    return {"ball": (b["x"], b["y"], b["vx"], b["vy"]),
+            "me": (me["x"], me["y"], me["body"], me["vx"], me["vy"])}
+
+
 # ---------------------------------------------------------------------------------------------
 # per-class context
 
@@ -225,11 +235,12 @@ def case_kick(ctx, r, idx):
                    me=(px, py, body) + pv,
                    params={"type": T, "dist": round(d, 4), "rel_dir": round(rel, 2)})]
     for k in (1, 2):
-        cmd = []
+        cmd, setup = [], {}
         if k == 1 and r.random() < 0.25:
             cmd = ["(kick %s %s)" % (num(pick_power(r, -50, 110, (100,))), num(pick_dir(r)))]
+            setup = anchor(s)
             ctx.tags["second_kick"] += 1
-        recs.append(s.play("kick", name, k, cmd))
+        recs.append(s.play("kick", name, k, cmd, **setup))
     return recs
 
 
@@ -598,8 +609,11 @@ def case_post(ctx, r, idx):
     recs = [s.play("post", name, 0, dash, recover=True, ball=ball, me=me,
                    params={"type": T, "post": [round(cx, 4), round(cy, 4)],
                            "from_deg": round(th, 2)})]
+    # Every later cycle starts from trainer-set values too: the reflection at a post turns the
+    # velocity by an angle that the 6-digit rounding of the position would already change by
+    # more than simcheck's velocity tolerance.
     for k in range(1, 6):
-        recs.append(s.play("post", name, k, dash))
+        recs.append(s.play("post", name, k, dash, **anchor(s)))
     return recs
 
 
@@ -618,43 +632,48 @@ def case_clamp(ctx, r, idx):
     T = ctx.type_for(idx, r)
     s.set_type(T)
     vmax = ctx.t(T, "player_speed_max")
-    if r.random() < 0.75:
-        kind = "player"
-        where = r.choice(["+x", "-x", "+y", "-y", "corner"])
-        out = r.random() < 0.2
-        off = -r.uniform(0.0, 1.5) if out else r.uniform(0.0, 2.0)   # distance inside the box
-        if where in ("+x", "-x"):
-            sx = 1 if where == "+x" else -1
-            px, py = sx * (CLAMP_X - off), r.uniform(-CLAMP_Y + 2, CLAMP_Y - 2)
-            outward = 0.0 if sx > 0 else 180.0
-        elif where in ("+y", "-y"):
-            sy = 1 if where == "+y" else -1
-            px, py = r.uniform(-CLAMP_X + 2, CLAMP_X - 2), sy * (CLAMP_Y - off)
-            outward = 90.0 if sy > 0 else -90.0
+    where = r.choice(["+x", "-x", "+y", "-y", "corner"])
+    out = r.random() < 0.2
+    off = -r.uniform(0.0, 1.5) if out else r.uniform(0.0, 2.0)   # distance inside the box
+    if where in ("+x", "-x"):
+        sx = 1 if where == "+x" else -1
+        px, py = sx * (CLAMP_X - off), r.uniform(-CLAMP_Y + 2, CLAMP_Y - 2)
+        outward = 0.0 if sx > 0 else 180.0
+    elif where in ("+y", "-y"):
+        sy = 1 if where == "+y" else -1
+        px, py = r.uniform(-CLAMP_X + 2, CLAMP_X - 2), sy * (CLAMP_Y - off)
+        outward = 90.0 if sy > 0 else -90.0
+    else:
+        sx, sy = r.choice((1, -1)), r.choice((1, -1))
+        px, py = sx * (CLAMP_X - off), sy * (CLAMP_Y - r.uniform(-0.5, 2.0))
+        outward = math.degrees(math.atan2(sy, sx))
+    vel = polar(r.uniform(0.0, vmax), outward + r.uniform(-80, 80))
+    body = q(norm_deg(outward + r.uniform(-90, 90)), 2)
+    bx, by = new_ball_spot(ctx, r)
+    recs = []
+    name = "clamp%03d_t%d_player_%s%s" % (idx, T, where, "_out" if out else "")
+    ctx.tags["player_" + where] += 1
+    for k in range(4):
+        cmds = []
+        if r.random() < 0.8:
+            cmds = ["(dash %s %s)" % (num(q(r.uniform(20, 100), 1)),
+                                      num(q(r.uniform(-60, 60), 1)))]
+        if k == 0:
+            recs.append(s.play("clamp", name, 0, cmds, pre=["(change_mode play_on)"],
+                               recover=True, ball=(bx, by, 0.0, 0.0),
+                               me=(q(px, 3), q(py, 3), body, q(vel[0]), q(vel[1])),
+                               params={"type": T, "edge": where, "placed_outside": out}))
         else:
-            sx, sy = r.choice((1, -1)), r.choice((1, -1))
-            px, py = sx * (CLAMP_X - off), sy * (CLAMP_Y - r.uniform(-0.5, 2.0))
-            outward = math.degrees(math.atan2(sy, sx))
-        vel = polar(r.uniform(0.0, vmax), outward + r.uniform(-80, 80))
-        body = q(norm_deg(outward + r.uniform(-90, 90)), 2)
-        bx, by = new_ball_spot(ctx, r)
-        recs = []
-        name = "clamp%03d_t%d_player_%s%s" % (idx, T, where, "_out" if out else "")
-        ctx.tags["player_" + where] += 1
-        for k in range(4):
-            cmds = []
-            if r.random() < 0.8:
-                cmds = ["(dash %s %s)" % (num(q(r.uniform(20, 100), 1)),
-                                          num(q(r.uniform(-60, 60), 1)))]
-            if k == 0:
-                recs.append(s.play("clamp", name, 0, cmds, pre=["(change_mode play_on)"],
-                                   recover=True, ball=(bx, by, 0.0, 0.0),
-                                   me=(q(px, 3), q(py, 3), body, q(vel[0]), q(vel[1])),
-                                   params={"type": T, "edge": where, "placed_outside": out}))
-            else:
-                recs.append(s.play("clamp", name, k, cmds))
-        return recs
-    kind = "ball_out"
+            recs.append(s.play("clamp", name, k, cmds))
+    return recs
+
+
+def case_ball_out(ctx, r, idx):
+    """The ball leaving the field over a touch line or a goal line (wide of the goal), with
+    the referees: kick-in, corner, goal kick or drop ball and where the ball is placed."""
+    s = ctx.s
+    T = ctx.type_for(idx, r)
+    s.set_type(T)
     line = r.choice(["+y", "-y", "+x", "-x"])
     speed = r.uniform(0.5, 3.0)
     inside = r.uniform(0.3, 4.0)
@@ -671,13 +690,16 @@ def case_clamp(ctx, r, idx):
     # the player well away from where the ball leaves (a set play would clear it away)
     px, py = (-bx * 0.5, -by * 0.5)
     ctx.last_ball = (bx, by)
-    name = "clamp%03d_t%d_ball_out_%s" % (idx, T, line)
-    ctx.tags["ball_out_" + line] += 1
-    recs = [s.play("clamp", name, 0, [], pre=["(change_mode play_on)"], recover=True,
+    name = "ballout%03d_t%d_%s" % (idx, T, line)
+    ctx.tags["line_" + line] += 1
+    recs = [s.play("ball_out", name, 0, [], pre=["(change_mode play_on)"], recover=True,
                    ball=(q(bx), q(by), q(bv[0]), q(bv[1])),
                    me=(q(px, 3), q(py, 3), 0.0, 0.0, 0.0), params={"type": T, "line": line})]
     for k in range(1, 5):
-        recs.append(s.play("clamp", name, k, []))
+        recs.append(s.play("ball_out", name, k, []))
+    modes = sorted(set(rc["pmode_after"] for rc in recs) - {"play_on"})
+    for m in modes:
+        ctx.tags[m] += 1
     return recs
 
 
@@ -749,7 +771,8 @@ def case_types(ctx, r, idx):
     bx, by = polar(d, me["body"] + r.uniform(-180, 180))
     recs.append(s.play("types", name, 5, ["(kick %s %s)" % (num(q(r.uniform(30, 100), 1)),
                                                            num(q(r.uniform(-180, 180), 1)))],
-                       ball=(q(me["x"] + bx), q(me["y"] + by), 0.0, 0.0)))
+                       ball=(q(me["x"] + bx), q(me["y"] + by), 0.0, 0.0),
+                       me=anchor(s)["me"]))
     for k in (6, 7):
         recs.append(s.play("types", name, k, []))
     return recs
@@ -802,6 +825,8 @@ def case_mix(ctx, r, idx):
         if k == 0:
             recs.append(s.play("mix", name, 0, cmds, recover=r.random() < 0.7, ball=ball,
                                me=(px, py, body) + pv, params={"type": T}))
+        elif cmds and cmds[0].startswith(("(kick", "(tackle")):
+            recs.append(s.play("mix", name, k, cmds, **anchor(s)))
         else:
             recs.append(s.play("mix", name, k, cmds))
     return recs
@@ -832,7 +857,9 @@ CLASSES = collections.OrderedDict([
     ("post", (case_post, "plain", False, False,
               "ball-post and player-post collisions at the four posts from every side")),
     ("clamp", (case_clamp, "referee", False, False,
-               "the field clamp (|x| <= 57.5, |y| <= 39) and the ball leaving the field")),
+               "the players' field clamp (|x| <= 57.5, |y| <= 39), placed near or beyond it")),
+    ("ball_out", (case_ball_out, "referee", False, False,
+                  "the ball leaving the field (referee placement, mode change)")),
     ("stamina", (case_stamina, "plain", False, False,
                  "random points of the stamina curve down to exhaustion and capacity 0")),
     ("mix", (case_mix, "plain", False, False,
