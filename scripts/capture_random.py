@@ -379,6 +379,10 @@ def catch_box_test(ctx, T, rel_x, rel_y, body, cdir):
 
 def case_catch(ctx, r, idx):
     s = ctx.s
+    # Wait out the catch ban in play_on: in a stoppage mode (catch fault, ...) the clock stands
+    # still, and a replay that counts the ban down by the cycle numbers would not see the wait.
+    s.trainer("(change_mode play_on)")
+    s.trainer("(move (ball) 0 0 0 0 0)")
     s.idle(int(ctx.sp.get("catch_ban_cycle", 5)) + 1)
     T = ctx.type_for(idx, r)
     s.set_type(T)
@@ -394,11 +398,11 @@ def case_catch(ctx, r, idx):
         if edge:
             gx = PEN_X + r.uniform(-1.5, 1.5)
         body = r.uniform(-180, 180)
-        d = r.uniform(ctx.touch(T) + 0.01, 1.7 if r.random() < 0.75 else 2.5)
+        d = r.uniform(ctx.touch(T) + 0.01, 1.5 if r.random() < 0.75 else 2.5)
         bdir = r.uniform(-180, 180)
         rx, ry = polar(d, bdir)
-        if r.random() < 0.7:
-            cdir = norm_deg(bdir - body + r.gauss(0, 25))
+        if r.random() < 0.8:
+            cdir = norm_deg(bdir - body + r.gauss(0, 12))
         else:
             cdir = r.uniform(-200, 200)
         gx, gy, body, cdir = q(gx, 3), q(gy, 3), q(body, 2), q(cdir, 2)
@@ -873,7 +877,8 @@ def run_class(cls, args, binary, out_dir, coverage):
     gen, profile, goalie, opponent, _ = CLASSES[cls]
     t0 = time.monotonic()
     sess = rs.Session(binary, args.port, profile, goalie=goalie, opponent=opponent,
-                      type_seed=args.type_seed)
+                      type_seed=args.type_seed,
+                      anchor=profile == "plain" and not args.natural_chains)
     recs_out, ncases, retries, complete = [], 0, 0, False
     try:
         sess.start()
@@ -911,7 +916,7 @@ def run_class(cls, args, binary, out_dir, coverage):
             rs.write_json(stem + ".meta.json", {
                 "server_cmdline": cmdline, "records": len(recs_out), "cases": ncases,
                 "class": cls, "seed": args.seed, "type_seed": args.type_seed,
-                "complete": complete, "rig": RIG, "description": CLASSES[cls][4],
+                "complete": complete, "rig": RIG, "anchored_chains": sess.anchor, "description": CLASSES[cls][4],
                 "seconds": round(time.monotonic() - t0, 1),
                 "player_init": "(init TeamA (version 19)%s)" % (" (goalie)" if goalie else ""),
                 "trainer_init": "(init (version 19))"})
@@ -952,6 +957,10 @@ def main(argv=None):
                          "the fixtures)")
     ap.add_argument("--max-records", type=int, default=0,
                     help="cut each class at a case boundary to at most this many records")
+    ap.add_argument("--natural-chains", action="store_true",
+                    help="do not re-place ball and players at their printed state before every "
+                         "chained cycle of the plain classes (kicks, tackles and post cycles "
+                         "are re-placed anyway)")
     ap.add_argument("--list", action="store_true", help="list the classes and exit")
     args = ap.parse_args(argv)
     if args.list:
@@ -988,9 +997,20 @@ def main(argv=None):
         status = 1
     finally:
         if coverage:
-            rs.write_json(os.path.join(args.out, "coverage.json"),
-                          {"seed": args.seed, "cases_per_class": args.cases, "classes": coverage})
-            print_coverage(coverage, sys.stdout)
+            # classes captured earlier into the same directory with the same seed stay listed
+            path = os.path.join(args.out, "coverage.json")
+            merged = collections.OrderedDict()
+            try:
+                with open(path) as f:
+                    old = json.load(f)
+                if old.get("seed") == args.seed:
+                    merged.update((k, v) for k, v in old["classes"].items() if k in CLASSES)
+            except (OSError, ValueError, KeyError):
+                pass
+            merged.update(coverage)
+            ordered = collections.OrderedDict((k, merged[k]) for k in CLASSES if k in merged)
+            rs.write_json(path, {"seed": args.seed, "classes": ordered})
+            print_coverage(ordered, sys.stdout)
     return status
 
 

@@ -232,12 +232,15 @@ class Session:
     server_param (dict of strings), handshake (list of messages), fs (last parsed fullstate)."""
 
     def __init__(self, binary, port, profile, goalie=False, opponent=False, type_seed=42,
-                 verbose=False):
+                 anchor=False, verbose=False):
         if profile not in PROFILES:
             raise ValueError(profile)
         self.binary, self.port, self.profile = binary, port, profile
         self.goalie, self.opponent = goalie, opponent
         self.verbose = verbose
+        # anchor: a cycle in which the trainer sets nothing starts with trainer moves of the
+        # ball and the players to exactly their printed state (see play()).
+        self.anchor = anchor
         self.tmp = tempfile.mkdtemp(prefix="rc2d_capture_")
         self.opts = ["server::port=%d" % port, "server::coach_port=%d" % (port + 1),
                      "server::olcoach_port=%d" % (port + 2),
@@ -511,6 +514,16 @@ class Session:
         park: first move both players out of the way (every player move resolves collisions
         at once, so the old positions must not touch the new ones).
         commands: the player's commands of this cycle, in order."""
+        if self.anchor and ball is None and me is None and them is None and not park:
+            # The server then computes from the printed (6-digit) state, as the model does;
+            # otherwise a contact decided by the last digits (objects left exactly touching
+            # after a collision) or a reflection at a post can go either way.
+            mine, b = self.mine(), self.fs["ball"]
+            ball = (b["x"], b["y"], b["vx"], b["vy"])
+            me = (mine["x"], mine["y"], mine["body"], mine["vx"], mine["vy"])
+            if self.opp:
+                o = self.theirs()
+                them = (o["x"], o["y"], o["body"], o["vx"], o["vy"])
         t = self.fs["time"]
         before = self.snapshot()
         src = {"ball": "fullstate", "player_kinematics": "fullstate",
