@@ -522,8 +522,10 @@ class Session:
             ball = (b["x"], b["y"], b["vx"], b["vy"])
             me = (mine["x"], mine["y"], mine["body"], mine["vx"], mine["vy"])
             if self.opp:
+                # Every player move resolves collisions at once: park first (below).
                 o = self.theirs()
                 them = (o["x"], o["y"], o["body"], o["vx"], o["vy"])
+                park = True
         t = self.fs["time"]
         before = self.snapshot()
         src = {"ball": "fullstate", "player_kinematics": "fullstate",
@@ -531,14 +533,27 @@ class Session:
         sent = list(pre)
         if recover:
             sent.append("(recover)")
-        if park and self.opp:
-            sent.append("(move (player TeamB 1) %s)" % " ".join(map(literal, PARK_THEM)))
-            sent.append("(move (player TeamA 1) %s)" % " ".join(map(literal, PARK_ME)))
+        ball_cmd = None
         if ball is not None:
             bx, by, bvx, bvy = ball
-            sent.append("(move (ball) %s %s 0 %s %s)" % tuple(map(literal, (bx, by, bvx, bvy))))
-        if me is not None:
-            sent.append("(move (player TeamA 1) %s)" % " ".join(map(literal, me)))
+            ball_cmd = "(move (ball) %s %s 0 %s %s)" % tuple(map(literal, (bx, by, bvx, bvy)))
+        if park and self.opp:
+            # Ball and both players out of the way, then TeamA 1, the ball (a ball move
+            # resolves no collisions) and TeamB 1: only the last move sees all three at their
+            # new places, so the server resolves contacts once, as the replay does.
+            if ball is None:
+                raise ValueError("park needs the ball's new place")
+            sent.append("(move (ball) %s %s 0 0 0)" % tuple(map(literal, PARK_BALL)))
+            sent.append("(move (player TeamB 1) %s)" % " ".join(map(literal, PARK_THEM)))
+            sent.append("(move (player TeamA 1) %s)" % " ".join(map(literal, PARK_ME)))
+            if me is not None:
+                sent.append("(move (player TeamA 1) %s)" % " ".join(map(literal, me)))
+            sent.append(ball_cmd)
+        else:
+            if ball_cmd:
+                sent.append(ball_cmd)
+            if me is not None:
+                sent.append("(move (player TeamA 1) %s)" % " ".join(map(literal, me)))
         if them is not None:
             if not self.opp:
                 raise ValueError("no opponent in this session")
@@ -598,6 +613,7 @@ class Session:
 # Parking spots (x, y, body, vx, vy) far from everything the scenarios use.
 PARK_ME = (-30.0, -37.0, 0.0, 0.0, 0.0)
 PARK_THEM = (-26.0, -37.0, 0.0, 0.0, 0.0)
+PARK_BALL = (-34.0, -37.0)
 
 
 def write_json(path, obj):
