@@ -367,7 +367,7 @@ def catch_box_test(ctx, T, rel_x, rel_y, body, cdir):
     st = ctx.t(T, "catchable_area_l_stretch")
     lmax, lmin = L * st, L * (2.0 - st)
     lo, hi = ctx.sp.get("min_catch_angle", -90), ctx.sp.get("max_catch_angle", 90)
-    ang = body + min(max(norm_deg(cdir), lo), hi)
+    ang = body + min(max(cdir, lo), hi)     # NormalizeCatchAngle clamps, it does not wrap
     x, y = rotate(rel_x, rel_y, -ang)
     m = 0.002
     if abs(y) > W / 2 + m or x < -m or x > lmax + m:
@@ -429,6 +429,10 @@ def case_catch(ctx, r, idx):
             cmd = [dash_cmd(r, 0, 100)]
         elif u < 0.85:
             cmd = ["(kick %s %s)" % (num(pick_power(r, 10, 100, (100,))), num(pick_dir(r)))]
+            if s.fs["pmode"] == "play_on":    # ball not held: start from exact values
+                recs.append(s.play("catch", name, k, cmd, **anchor(s)))
+                ctx.tags["follow_kick"] += 1
+                continue
         elif u < 0.9:
             cmd = ["(catch %s)" % num(pick_dir(r))]
         else:
