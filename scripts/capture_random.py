@@ -600,12 +600,14 @@ def case_post(ctx, r, idx):
             pv = rand_vel(r, 0.6)
             body = q(r.uniform(-180, 180), 2)
         else:
-            dist = R + r.uniform(0.05, 2.5)
+            # aimed so that nearly every case touches the post: dash and start velocity both
+            # along the body, offset across 90 % of the contact width
+            dist = R + r.uniform(0.05, 1.5)
             sx, sy = polar(dist, th)
-            ox, oy = polar(r.uniform(-1.1, 1.1) * R, th + 90)
+            ox, oy = polar(r.uniform(-0.9, 0.9) * R, th + 90)
             sx, sy = sx + ox, sy + oy
-            body = q(norm_deg(th + 180 + r.gauss(0, 10)), 2)
-            pv = tuple(q(c) for c in polar(r.uniform(0.0, 0.8), th + 180))
+            body = q(norm_deg(th + 180 + r.gauss(0, 2)), 2)
+            pv = tuple(q(c) for c in polar(r.uniform(0.0, 0.8), body))
         me = (q(cx + sx), q(cy + sy), body) + pv
         ball = (0.0, -30.0, 0.0, 0.0)
         if r.random() < 0.8:
