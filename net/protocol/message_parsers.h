@@ -12,5 +12,8 @@ namespace rc2d::net::detail {
 bool parseSeeBody(TextCursor& c, See& out);
 bool parseSenseBodyBody(TextCursor& c, SenseBody& out);
 bool parseFullstateBody(TextCursor& c, Fullstate& out);
+/// Any player message's body after its head word (parser.cpp); the trainer parser reuses it
+/// for the messages both receive (init, parameters, think, ok/error/warning).
+bool parseBody(TextCursor& c, std::string_view head, ServerMessage& out);
 
 }  // namespace rc2d::net::detail
