@@ -41,6 +41,7 @@ rc2d_add_layer(skills)
 rc2d_add_layer(team)
 rc2d_add_layer(learning)
 rc2d_add_layer(replay)
+rc2d_add_layer(rig)
 add_subdirectory(agent)
 
 if(RC2D_BUILD_TESTS)
