@@ -5,7 +5,7 @@
 # straight into the executable (not a static library) so their registrations are never dropped.
 set(RC2D_AGENT_LINK rc2d::params rc2d::physics spdlog::spdlog fmt::fmt CLI11::CLI11
     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads)
-foreach(layer pitch protocol udp worldmodel trace valuefn skills team learning replay)
+foreach(layer pitch protocol udp worldmodel trace valuefn skills team learning replay rig)
   if(TARGET rc2d::${layer})
     list(APPEND RC2D_AGENT_LINK rc2d::${layer})
   endif()
