@@ -137,8 +137,8 @@ void Session::startServer() {
     spec.output_path = (work_ / "server.log").string();
     std::string line;
     for (const auto& a : spec.argv) line += fmt::format("{}{}", line.empty() ? "" : " ", a);
-    log_.info("server: {}", line);
     server_ = ProcessGroup::spawn(spec);
+    log_.info("server: pid {}: {}", server_->pid(), line);
 }
 
 int Session::teamCount() const {

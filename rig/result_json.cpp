@@ -5,6 +5,8 @@
 #include <cmath>
 #include <system_error>
 
+#include <fmt/format.h>
+
 namespace rc2d::rig {
 
 using nlohmann::ordered_json;
@@ -105,7 +107,77 @@ ordered_json trialToJson(const TrialResult& r) {
     return j;
 }
 
-std::string trialToJsonLine(const TrialResult& r) { return trialToJson(r).dump(); }
+std::string pythonFloatText(double v) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+    if (v == 0.0) return std::signbit(v) ? "-0.0" : "0.0";
+    // The shortest round-trip digits, then Python's layout: fixed for -4 < decpt <= 16.
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+    const std::string sci(buf, res.ptr);
+    const auto e_at = sci.find('e');
+    std::string digits;
+    for (std::size_t i = 0; i < e_at; ++i)
+        if (sci[i] >= '0' && sci[i] <= '9') digits += sci[i];
+    const int exp10 = std::stoi(sci.substr(e_at + 1));
+    const int decpt = exp10 + 1;
+    const int n = static_cast<int>(digits.size());
+    std::string out;
+    if (v < 0) out.push_back('-');
+    const auto zeros = [&](int k) { out.append(static_cast<std::size_t>(k), '0'); };
+    if (decpt > -4 && decpt <= 16) {
+        if (decpt <= 0) {
+            out.append("0.");
+            zeros(-decpt);
+            out.append(digits);
+        } else if (decpt >= n) {
+            out.append(digits);
+            zeros(decpt - n);
+            out.append(".0");
+        } else {
+            out.append(digits, 0, static_cast<std::size_t>(decpt));
+            out.push_back('.');
+            out.append(digits, static_cast<std::size_t>(decpt));
+        }
+    } else {
+        out.push_back(digits[0]);
+        if (n > 1) {
+            out.push_back('.');
+            out.append(digits, 1);
+        }
+        out.append(fmt::format("e{}{:02}", exp10 < 0 ? '-' : '+', exp10 < 0 ? -exp10 : exp10));
+    }
+    return out;
+}
+
+std::string dumpCompact(const ordered_json& j) {
+    switch (j.type()) {
+        case ordered_json::value_t::object: {
+            std::string out = "{";
+            bool first = true;
+            for (const auto& [k, v] : j.items()) {
+                if (!first) out += ',';
+                first = false;
+                out += ordered_json(k).dump();
+                out += ':';
+                out += dumpCompact(v);
+            }
+            return out + "}";
+        }
+        case ordered_json::value_t::array: {
+            std::string out = "[";
+            for (std::size_t i = 0; i < j.size(); ++i) {
+                if (i) out += ',';
+                out += dumpCompact(j[i]);
+            }
+            return out + "]";
+        }
+        case ordered_json::value_t::number_float: return pythonFloatText(j.get<double>());
+        default: return j.dump();
+    }
+}
+
+std::string trialToJsonLine(const TrialResult& r) { return dumpCompact(trialToJson(r)); }
 
 ordered_json summaryToJson(const CycleSummary& s) {
     ordered_json j;

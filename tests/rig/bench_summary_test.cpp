@@ -96,6 +96,22 @@ TEST(ResultJson, RoundsLikeTheDecimalText) {
     EXPECT_FALSE(std::signbit(roundDecimals(-0.000001, 5)));
 }
 
+TEST(ResultJson, FloatsAreWrittenAsPythonWritesThem) {
+    EXPECT_EQ(pythonFloatText(0.195479), "0.195479");  // nlohmann's dump: 0.19547900000000001
+    EXPECT_EQ(pythonFloatText(0.441885), "0.441885");
+    EXPECT_EQ(pythonFloatText(1.085), "1.085");
+    EXPECT_EQ(pythonFloatText(0.0), "0.0");
+    EXPECT_EQ(pythonFloatText(100.0), "100.0");
+    EXPECT_EQ(pythonFloatText(-2.5), "-2.5");
+    EXPECT_EQ(pythonFloatText(0.0001), "0.0001");
+    EXPECT_EQ(pythonFloatText(6e-05), "6e-05");
+    EXPECT_EQ(pythonFloatText(1.5e-07), "1.5e-07");
+    EXPECT_EQ(pythonFloatText(1e16), "1e+16");
+    EXPECT_EQ(pythonFloatText(1e15), "1000000000000000.0");
+    EXPECT_EQ(pythonFloatText(123456.789), "123456.789");
+    EXPECT_EQ(pythonFloatText(-9.491178), "-9.491178");
+}
+
 TEST(ResultJson, AnOkLineHasTheSharedRigsKeysInOrder) {
     TrialResult r = ok(12);
     r.id = 3;
