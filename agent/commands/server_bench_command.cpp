@@ -36,7 +36,7 @@ struct BenchArgs {
     bool quiet = false;
 };
 
-std::string clock(double s) {
+std::string hms(double s) {
     if (!(s >= 0) || s > 1e7) return "?";
     const long t = static_cast<long>(s + 0.5);
     return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
@@ -117,7 +117,7 @@ int runBench(BenchArgs& a) {
         const std::string line = fmt::format(
             "{}/{} mean {} failed {} retries {}  elapsed {} ETA {}", p.done, p.total,
             s.mean ? fmt::format("{:.3f}", *s.mean) : std::string("n/a"), s.n_failed,
-            s.setup_retries_total, clock(p.elapsed_s), clock(eta));
+            s.setup_retries_total, hms(p.elapsed_s), hms(eta));
         if (tty && !a.quiet) {
             std::cerr << "\r" << line << "\033[K" << (p.done == p.total ? "\n" : "") << std::flush;
         } else if (!a.quiet && a.progress_every > 0 &&
