@@ -17,8 +17,8 @@
 #include "net/protocol/trainer_commands.h"
 #include "net/protocol/trainer_messages.h"
 #include "net/udp/udp_client.h"
-#include "worldmodel/params/player_type.h"
-#include "worldmodel/params/server_params.h"
+#include "sim/params/player_type.h"
+#include "sim/params/server_params.h"
 
 namespace rc2d::rig {
 
