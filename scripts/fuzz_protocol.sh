@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Builds the libFuzzer target for net/protocol with clang (address + undefined sanitizers) and
-# runs it for a bounded time with the real rcssserver transcripts as seed corpus.
+# runs it for a bounded time with the real rcssserver transcripts and the past findings in
+# fuzz/corpus/ as seed corpus.
 # Usage: scripts/fuzz_protocol.sh [SECONDS=60] [BUILD_DIR=build-fuzz]
 # Prints libFuzzer's final stats (executions) and the number of crashes found; crash inputs
 # are kept in BUILD_DIR/fuzz-artifacts/. Exit status 1 if any crash was found.
@@ -42,6 +43,8 @@ for s in seeds:
     (out / hashlib.sha1(b).hexdigest()).write_bytes(b)
 print(f"seed corpus: {len(seeds)} inputs", file=sys.stderr)
 PY
+# Past findings (fuzz/corpus/), also replayed by the unit test Commands.EveryFuzzCorpusFileRoundTrips.
+cp "${root}"/fuzz/corpus/* "${corpus}/"
 
 log="${build}/fuzz-last.log"
 set +e

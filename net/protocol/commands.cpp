@@ -531,7 +531,15 @@ std::string toString(const Command& command) {
 
 std::string serializeCommands(std::span<const Command> commands) {
     std::string s;
-    for (const auto& c : commands) appendCommand(s, c);
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        appendCommand(s, commands[i]);
+        // An unquoted say runs to the last ')' reachable through say characters, and those
+        // include ' ' and '(': "(say a)(kick 1 2)" is one say. A tab is whitespace to the
+        // server's lexer ([ \t\n]+) but not a say character, so it ends the message where
+        // it ended when parsed.
+        const auto* say = std::get_if<Say>(&commands[i]);
+        if (say != nullptr && !say->quoted && i + 1 < commands.size()) s += '\t';
+    }
     return s;
 }
 

@@ -128,7 +128,9 @@ std::string formatNumber(double value);
 void appendCommand(std::string& out, const Command& command);
 /// The command's text, e.g. "(dash 80 -45)".
 std::string toString(const Command& command);
-/// The commands concatenated into one datagram text ("(dash 50)(turn_neck 10)").
+/// The commands concatenated into one datagram text ("(dash 50)(turn_neck 10)"); an unquoted
+/// say that is not the last command is followed by a tab, which ends its message for the server
+/// (a space would not), so the text parses back to the same commands.
 std::string serializeCommands(std::span<const Command> commands);
 /// The physics part of a cycle's commands (body + turn_neck) as wire commands.
 std::string serializeCommands(const physics::PlayerCommands& commands);

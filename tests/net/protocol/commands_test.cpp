@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 
@@ -154,6 +157,61 @@ TEST(Commands, GrammarDetails) {
     const auto bad = parseCommand("(kick 10 x)");
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().pos, 9u);
+}
+
+// The fuzzer's round-trip invariant (fuzz/protocol_fuzzer.cpp): parse, serialise, parse again
+// gives the same commands.
+void expectRoundTrip(std::string_view text) {
+    const auto first = parseCommands(text);
+    if (!first.ok()) return;  // refused input has nothing to round-trip
+    const std::string again = serializeCommands(*first);
+    const auto back = parseCommands(again);
+    ASSERT_TRUE(back.ok()) << again << ": " << back.error().describe();
+    EXPECT_EQ(*back, *first) << "re-serialised as: " << again;
+}
+
+TEST(Commands, UnquotedSayWithParenthesesBeforeMoreCommandsRoundTrips) {
+    // The fuzzer's finding (issue 14): each unquoted say ends at the last ')' before a '\r',
+    // which is not a say character; re-serialised with no separator, the first say swallowed
+    // every command after it.
+    const std::string text =
+        "(say 1 ((f t) 71.5 2) ((f p 28) (kick 70 -13\r\r\r)(kick -40 134130) (kick 70 -13\r\r\r)"
+        "(kick -70 1\r\r)(say 2 ((f r t) 71.5 2)";
+    const auto r = parseCommands(text);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const std::vector<Command> expected{Say{"1 ((f t) 71.5 2) ((f p 28", false},
+                                        physics::Kick{70, -13},
+                                        physics::Kick{-40, 134130},
+                                        physics::Kick{70, -13},
+                                        physics::Kick{-70, 1},
+                                        Say{"2 ((f r t) 71.5 2", false}};
+    EXPECT_EQ(*r, expected);
+    EXPECT_EQ(serializeCommands(*r),
+              "(say 1 ((f t) 71.5 2) ((f p 28)\t(kick 70 -13)(kick -40 134130)(kick 70 -13)"
+              "(kick -70 1)(say 2 ((f r t) 71.5 2)");
+    expectRoundTrip(text);
+    // The short form of the same thing, and a quoted say (no separator needed).
+    const std::vector<Command> two{Say{"a) (b", false}, physics::Dash{50, 0}};
+    EXPECT_EQ(serializeCommands(two), "(say a) (b)\t(dash 50)");
+    const auto back = parseCommands(serializeCommands(two));
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(*back, two);
+    EXPECT_EQ(serializeCommands(std::vector<Command>{Say{"x"}, physics::Dash{50, 0}}), "(say \"x\")(dash 50)");
+}
+
+TEST(Commands, EveryFuzzCorpusFileRoundTrips) {
+    // fuzz/corpus holds the fuzzer's past findings; scripts/fuzz_protocol.sh adds them to the
+    // seed corpus, and here each one must satisfy the invariant in the plain build.
+    const std::filesystem::path dir = std::filesystem::path(RC2D_SOURCE_DIR) / "fuzz" / "corpus";
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        std::ifstream f(e.path(), std::ios::binary);
+        const std::string text{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+        SCOPED_TRACE(e.path().filename().string());
+        expectRoundTrip(text);
+        ++files;
+    }
+    EXPECT_GE(files, 1);
 }
 
 }  // namespace
