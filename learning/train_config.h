@@ -82,8 +82,9 @@ struct TrainConfig {
     std::string source_text;  ///< the TOML text, stored with the run to check a resume
 };
 
-/// Parses a TOML config; throws std::runtime_error naming the file and key on bad input
-/// (start-up only).
+/// Parses a TOML config; throws std::runtime_error "FILE:LINE: [section] key: problem" on bad
+/// input (start-up only): an empty file, an unknown section or key (the message lists the
+/// accepted ones), a wrong type or a value out of range.
 TrainConfig loadTrainConfig(const std::string& path);
 /// Same, from text (tests).
 TrainConfig parseTrainConfig(const std::string& text, const std::string& origin);
