@@ -234,12 +234,13 @@ void Trainer::startFresh() {
 void Trainer::loadCheckpoint() {
     const fs::path dir(opt_.out_dir);
     const std::string sp = (dir / "state.json").string();
-    if (!fs::exists(sp)) {
-        // Killed before the first checkpoint: nothing to lose, start over.
-        fs::remove(dir / "config.toml");
-        startFresh();
-        return;
-    }
+    if (!fs::is_directory(dir))
+        throw std::runtime_error("--resume: " + opt_.out_dir + " does not exist; start the run without --resume");
+    if (!fs::exists(sp))
+        // Stopped before its first checkpoint (or not a run at all): there is nothing to resume,
+        // and starting over silently would hide a wrong --out.
+        throw std::runtime_error("--resume: " + opt_.out_dir +
+                                 " holds no checkpoint (no state.json); start the run without --resume");
     json j;
     try {
         std::ifstream f(sp);
@@ -292,6 +293,7 @@ void Trainer::loadCheckpoint() {
     const auto weak_next = r.get<std::uint64_t>();
     if (r.failed() || !r.atEnd()) throw std::runtime_error(bp + ": truncated or inconsistent");
     sampler_->setWeakPool(std::move(weak), std::move(loss), weak_next);
+    last_checkpoint_ = CheckpointInfo{st_.iteration, st_.episodes};
     // Remove leftovers a kill may have written after this checkpoint.
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string n = e.path().filename().string();
@@ -342,6 +344,7 @@ void Trainer::writeCheckpoint() {
     j["buffer_file"] = bname;
     // state.json is the commit point: written last, atomically.
     writeTextAtomic((dir / "state.json").string(), j.dump(1));
+    last_checkpoint_ = CheckpointInfo{st_.iteration, st_.episodes};
     writeTextAtomic((dir / "curve.csv").string(), curveCsv(st_.curve));
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string n = e.path().filename().string();
@@ -349,10 +352,17 @@ void Trainer::writeCheckpoint() {
     }
 }
 
+void Trainer::forEach(std::size_t n, const std::function<void(std::size_t)>& fn) const {
+    parallelFor(n, cfg_.threads, [&](std::size_t i) {
+        if (!stopping()) fn(i);
+    });
+}
+
 void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
     // Episode-based TD(1) (the paper's Algorithm 2): every visited state moves towards the
     // realised cost-to-go of its episode, episodes in index order.
     for (const auto& ep : eps) {
+        if (stopping()) return;
         if (ep.truncated) continue;  // no realised return to move towards
         const auto g = ep.returns();
         for (std::size_t k = 0; k < ep.visited.size(); ++k) {
@@ -385,6 +395,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     SuccessorSampler successors{nf_, *v_, a, cfg_, st_.iteration};
     std::uint64_t visit = 0;
     for (const auto& ep : eps) {
+        if (stopping()) return 0.0;
         const auto g = ep.returns();
         for (std::size_t k = 0; k < ep.visited.size(); ++k, ++visit) {
             const auto& s = ep.visited[k].state;
@@ -403,7 +414,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     }
     if (cfg_.teacher == "mb") {
         // MB's realised cost-to-go: a fixed policy, so computed once per buffered state.
-        parallelFor(added.size(), cfg_.threads, [&](std::size_t j) {
+        forEach(added.size(), [&](std::size_t j) {
             auto& e = buffer_[added[j]];
             int turns = 0;
             const int c = mbRollout(nf_, e.s, &turns);
@@ -414,7 +425,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     const std::size_t n = buffer_.size();
     Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 6);
     Eigen::VectorXd y(static_cast<Eigen::Index>(n));
-    parallelFor(n, cfg_.threads, [&](std::size_t i) {
+    forEach(n, [&](std::size_t i) {
         std::vector<skills::LearntAction> actions;
         const auto& e = buffer_[i];
         // api does not bootstrap: a state nobody reached the ball from costs the limit.
@@ -436,6 +447,8 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     fo.epochs = st_.iteration == 0 && cfg_.first_epochs > 0 ? cfg_.first_epochs : cfg_.fit_epochs;
     fo.threads = cfg_.threads;
     fo.rate = cfg_.td_rate;
+    fo.stop = [this] { return stopping(); };
+    if (stopping()) return 0.0;
     return v_->fit(X, y, fo).final_mse;
 }
 
@@ -443,7 +456,7 @@ void Trainer::evaluate(CurvePoint& p) {
     skills::LearntActionConfig a = cfg_.actions;
     a.turn_cost_factor = st_.turn_cost_factor;
     std::vector<int> cyc(heldout_.size());
-    parallelFor(heldout_.size(), cfg_.threads, [&](std::size_t i) {
+    forEach(heldout_.size(), [&](std::size_t i) {
         ph::Rng rng(0);
         cyc[i] = greedyEpisodeCycles(nf_, nf_, simStateOfSituation(heldout_[i]), *v_, a, rng);
     });
@@ -475,7 +488,7 @@ void Trainer::probeWeak() {
     for (std::size_t i = 0; i < sits.size(); ++i) sampler_->addWeak(sits[i], loss[i]);
 }
 
-void Trainer::iterate() {
+bool Trainer::iterate() {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t n =
         std::min<std::int64_t>(cfg_.episodes_per_iteration, cfg_.episodes - st_.episodes);
@@ -489,7 +502,7 @@ void Trainer::iterate() {
     a.turn_cost_factor = st_.turn_cost_factor;
     auto runBatch = [&](std::size_t b0, std::size_t b1) {
         std::vector<TrainingEpisode> eps(b1 - b0);
-        parallelFor(eps.size(), cfg_.threads, [&](std::size_t i) {
+        forEach(eps.size(), [&](std::size_t i) {
             const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
             ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
             const auto start = simStateOfSituation(starts[b0 + i]);
@@ -506,14 +519,18 @@ void Trainer::iterate() {
         const std::size_t batch = static_cast<std::size_t>(std::max(1, cfg_.td_batch));
         for (std::size_t b0 = 0; b0 < starts.size(); b0 += batch) {
             const auto eps = runBatch(b0, std::min(starts.size(), b0 + batch));
+            if (stopping()) return false;
             for (const auto& e : eps) len_sum += e.cycles;
             updateTd1(eps);
         }
     } else {
         const auto eps = runBatch(0, starts.size());
+        if (stopping()) return false;
         for (const auto& e : eps) len_sum += e.cycles;
         p.fit_mse = updateFvi(eps);
     }
+    // Abandoned before or inside the fit: nothing of this iteration is written.
+    if (stopping()) return false;
     st_.episodes += n;
     ++st_.iteration;
     p.iteration = st_.iteration;
@@ -522,6 +539,9 @@ void Trainer::iterate() {
     const bool last = st_.episodes >= cfg_.episodes;
     if (st_.iteration % cfg_.eval_every == 0 || last) {
         evaluate(p);
+        // The last point of abandonment: what follows (best model, weak probe, checkpoint) is
+        // short, and the best model must not get ahead of the checkpoint.
+        if (stopping()) return false;
         p.turn_cost_factor = st_.turn_cost_factor;
         if (p.eval_mean < st_.best_eval - 1e-9) {
             st_.best_eval = p.eval_mean;
@@ -545,6 +565,20 @@ void Trainer::iterate() {
     writeCheckpoint();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     progress(st_.curve.empty() ? p : st_.curve.back(), dt > 0 ? double(n) / dt : 0.0);
+    return true;
+}
+
+void Trainer::startLine() const {
+    // Before the first iteration ends (a minute for the shipped config) say what runs, so the
+    // run does not look hung.
+    if (!opt_.progress) return;
+    const std::int64_t left = cfg_.episodes - st_.episodes;
+    const std::int64_t iters = (left + cfg_.episodes_per_iteration - 1) / cfg_.episodes_per_iteration;
+    std::fprintf(stderr, "%s iteration %d of %lld: %lld episodes left, %d per iteration; held-out MB %.3f%s",
+                 st_.iteration == 0 ? "starting" : "resuming at", st_.iteration + 1,
+                 static_cast<long long>(st_.iteration + iters), static_cast<long long>(left),
+                 cfg_.episodes_per_iteration, heldout_mb_, isatty(2) ? "" : "\n");
+    std::fflush(stderr);
 }
 
 void Trainer::progress(const CurvePoint& p, double eps_per_s) const {
@@ -564,11 +598,16 @@ int Trainer::run() {
     if (opt_.resume) loadCheckpoint();
     else startFresh();
     writeTextAtomic((fs::path(opt_.out_dir) / "curve.csv").string(), curveCsv(st_.curve));
+    if (st_.episodes < cfg_.episodes) startLine();
     while (st_.episodes < cfg_.episodes) {
-        iterate();
+        if (!iterate()) {
+            interrupted_ = true;
+            break;
+        }
         if (opt_.stop_after_episodes >= 0 && st_.episodes >= opt_.stop_after_episodes) break;
     }
     if (opt_.progress && isatty(2)) std::fprintf(stderr, "\n");
+    if (interrupted_) return 0;
     if (st_.episodes >= cfg_.episodes) {
         const std::string err = valuefn::saveValue(
             (fs::path(opt_.out_dir) / "model_final.rc2dv").string(), *v_, metadata());

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,16 @@ struct TrainRunOptions {
     /// tests to stop a run midway exactly like a kill after a checkpoint.
     std::int64_t stop_after_episodes = -1;
     bool progress = true;  ///< progress bar on stderr
+    /// Polled during an iteration (between episodes, fit epochs and evaluations); once it
+    /// returns true the iteration in progress is abandoned (no checkpoint written for it) and
+    /// run() returns with interrupted() set. Empty: never. Used for Ctrl-C.
+    std::function<bool()> stop_requested;
+};
+
+/// A checkpoint written to (or loaded from) the run directory.
+struct CheckpointInfo {
+    int iteration = 0;
+    std::int64_t episodes = 0;
 };
 
 /// The training loop: episodes from the start sampler (parallel, deterministic), TD(1) or
@@ -57,9 +68,15 @@ class Trainer {
 public:
     Trainer(TrainConfig cfg, TrainRunOptions opt);
     ~Trainer();
-    /// Runs to the end of the schedule (or the stop limit). Returns 0, or throws on I/O or
-    /// config errors (start-up style).
+    /// Runs to the end of the schedule, the stop limit or a stop request. Returns 0, or throws
+    /// on I/O or config errors (start-up style): among them --resume on a directory without a
+    /// checkpoint. After a stop request the in-memory state is not a checkpoint; the directory
+    /// holds the last complete one.
     int run();
+    /// True if run() ended on TrainRunOptions::stop_requested, abandoning an iteration.
+    bool interrupted() const { return interrupted_; }
+    /// The last checkpoint in the run directory (none if the first iteration never ended).
+    std::optional<CheckpointInfo> lastCheckpoint() const { return last_checkpoint_; }
     const TrainState& state() const { return st_; }
     const valuefn::ValueFunction& value() const { return *v_; }
     /// MB's mean cycles on the held-out set (noise-free).
@@ -75,13 +92,18 @@ private:
     void startFresh();
     void loadCheckpoint();
     void writeCheckpoint();
-    void iterate();
+    /// One iteration; false if it was abandoned on a stop request.
+    bool iterate();
+    bool stopping() const { return opt_.stop_requested && opt_.stop_requested(); }
+    /// parallelFor that skips the remaining items once a stop is requested.
+    void forEach(std::size_t n, const std::function<void(std::size_t)>& fn) const;
     void updateTd1(const std::vector<TrainingEpisode>& eps);
     double updateFvi(const std::vector<TrainingEpisode>& eps);
     void evaluate(CurvePoint& p);
     void probeWeak();
     std::string metadata() const;
     void progress(const CurvePoint& p, double eps_per_s) const;
+    void startLine() const;
 
     TrainConfig cfg_;
     TrainRunOptions opt_;
@@ -93,6 +115,8 @@ private:
     std::vector<BufferEntry> buffer_;
     std::size_t buffer_next_ = 0;
     TrainState st_;
+    bool interrupted_ = false;
+    std::optional<CheckpointInfo> last_checkpoint_;
 };
 
 /// Writes curve rows as CSV text (header included).

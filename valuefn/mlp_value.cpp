@@ -130,6 +130,7 @@ FitReport MlpValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, cons
     double loss = lossAndGradient(X, y, grad, opt.threads);
     rep.initial_mse = loss;
     for (int e = 0; e < opt.epochs; ++e) {
+        if (opt.stop && opt.stop()) break;
         // iRprop-: grow the step while the gradient keeps its sign; on a sign change shrink it
         // and skip this update (zeroing the stored gradient).
         for (std::size_t i = 0; i < params_.size(); ++i) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <functional>
+
 #include <Eigen/Core>
 
 #include <memory>
@@ -17,6 +19,9 @@ struct FitOptions {
     double target_mse = 0.0;     ///< MLP: stop early below this mean squared error
     int threads = 1;             ///< MLP: gradient threads (fixed chunks, summed in order)
     double rate = 0.0;           ///< grid/case base: step size; <= 0 means sample averaging
+    /// MLP: checked before every epoch; when it returns true the fit stops there (the value is
+    /// then a partial fit, for a caller that abandons it, e.g. on Ctrl-C).
+    std::function<bool()> stop{};
 };
 
 /// What a batch fit achieved (mean squared error in target units).

@@ -2,20 +2,30 @@
 // `rc2d learn --config FILE --out DIR [--resume]`: trains a learnt intercept value function
 // (TD(1) or fitted value iteration, optional shaping / active learning / weak-region
 // sampling), with a progress bar, held-out evaluation, atomic checkpoints and curve.csv.
+// Ctrl-C abandons the iteration in progress, leaves the last complete checkpoint, prints how
+// to resume and exits 130.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "learning/situations.h"
 #include "learning/trainer.h"
 
 namespace {
+
+using rc2d::agent::fail;
 
 struct LearnOptions {
     std::string config;
@@ -28,13 +38,31 @@ struct LearnOptions {
     std::string starts_out;
 };
 
+// Set by the SIGINT handler, polled by the trainer between episodes and fit epochs.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+
+/// Installs the Ctrl-C handler explicitly: a shell starts a background job with SIGINT
+/// ignored, and `kill -INT` must stop such a run cleanly too. SA_RESETHAND: a second Ctrl-C
+/// kills at once.
+void catchInterrupt() {
+    struct sigaction sa;
+    std::memset(&sa, 0, sizeof sa);
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, nullptr);
+}
+
 // Writes n training starts as the config's sampler draws them (no training), each with its
 // difficulty A, for scripts/plot_start_distribution.py.
 int writeStarts(const rc2d::learn::TrainConfig& cfg, int n, const std::string& path) {
     auto model = rc2d::physics::Model::withDefaultType(rc2d::params::ServerParams::v19Defaults()).noiseFree();
     rc2d::learn::StartSampler sampler(cfg.sampler, model);
     std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot write " + path);
+    if (!out) return fail("learn", "cannot write " + path);
     for (int i = 0; i < n; ++i) {
         int kind = 0;
         const auto s = sampler.draw(cfg.seed, static_cast<std::uint64_t>(i), &kind);
@@ -46,42 +74,64 @@ int writeStarts(const rc2d::learn::TrainConfig& cfg, int n, const std::string& p
     return 0;
 }
 
+int runLearn(const LearnOptions& o) {
+    auto cfg = rc2d::learn::loadTrainConfig(o.config);  // throws with FILE:LINE: key: problem
+    if (o.threads > 0) cfg.threads = o.threads;
+    if (o.sample_starts > 0) return writeStarts(cfg, o.sample_starts, o.starts_out);
+    if (o.out.empty()) return fail("learn", "--out DIR is required to train");
+    rc2d::learn::TrainRunOptions ro;
+    ro.out_dir = o.out;
+    ro.resume = o.resume;
+    ro.stop_after_episodes = o.stop_after;
+    ro.progress = !o.quiet;
+    ro.stop_requested = [] { return g_interrupted.load(); };
+    g_interrupted = false;
+    catchInterrupt();
+    if (!o.quiet)
+        std::cerr << "rc2d learn: " << (o.resume ? "resuming" : "training") << " run '" << cfg.name
+                  << "' (" << cfg.episodes << " episodes) in " << o.out
+                  << "; a checkpoint after every iteration; Ctrl-C stops cleanly" << std::endl;
+    rc2d::learn::Trainer t(std::move(cfg), ro);
+    const int rc = t.run();
+    if (t.interrupted()) {
+        const std::string resume = "rc2d learn --config " + o.config + " --out " + o.out + " --resume";
+        if (const auto ck = t.lastCheckpoint()) {
+            fail("learn", "interrupted: the iteration in progress was abandoned; the last complete checkpoint is "
+                          "iteration " + std::to_string(ck->iteration) + " (" + std::to_string(ck->episodes) +
+                          " episodes) in " + o.out);
+            fail("learn", "resume with: " + resume);
+        } else {
+            fail("learn", "interrupted during the first iteration: no checkpoint was written; start again with: "
+                          "rc2d learn --config " + o.config + " --out " + o.out);
+        }
+        return rc2d::agent::kExitInterrupted;
+    }
+    const auto& st = t.state();
+    std::cout << "episodes " << st.episodes << ", iterations " << st.iteration << ", wall " << st.wall_s
+              << " s, best held-out mean " << st.best_eval << " (iteration " << st.best_iteration
+              << "), MB on the held-out set " << t.heldoutMbMean() << "\n";
+    return rc;
+}
+
 std::function<int()> setupLearn(CLI::App& app) {
+    using rc2d::agent::integerAtLeast;
+    using rc2d::agent::integerIn;
     auto o = std::make_shared<LearnOptions>();
     app.add_option("--config", o->config, "Training config (TOML, see config/learn/)")->required();
     app.add_option("--out", o->out, "Run directory (checkpoints, curve.csv, models); required to train");
     app.add_flag("--resume", o->resume, "Continue the run in --out from its last checkpoint");
     app.add_option("--stop-after-episodes", o->stop_after,
-                   "Stop after the first checkpoint at or past this many episodes (as if killed)");
-    app.add_option("--threads", o->threads, "Override the config's thread count (changes results)");
+                   "Stop after the first checkpoint at or past this many episodes (as if killed)")
+        ->check(integerAtLeast(1));
+    app.add_option("--threads", o->threads, "Override the config's thread count (changes results)")
+        ->check(integerIn(1, 256));
     app.add_flag("--quiet", o->quiet, "No progress bar");
+    auto* starts_out = app.add_option("--starts-out", o->starts_out, "JSONL file for --sample-starts");
     app.add_option("--sample-starts", o->sample_starts,
-                   "Only write this many training starts (with difficulty A) to --starts-out");
-    app.add_option("--starts-out", o->starts_out, "JSONL file for --sample-starts");
-    return [o] {
-        try {
-            auto cfg = rc2d::learn::loadTrainConfig(o->config);
-            if (o->threads > 0) cfg.threads = o->threads;
-            if (o->sample_starts > 0) return writeStarts(cfg, o->sample_starts, o->starts_out);
-            if (o->out.empty()) throw std::runtime_error("--out DIR is required to train");
-            rc2d::learn::TrainRunOptions ro;
-            ro.out_dir = o->out;
-            ro.resume = o->resume;
-            ro.stop_after_episodes = o->stop_after;
-            ro.progress = !o->quiet;
-            rc2d::learn::Trainer t(std::move(cfg), ro);
-            const int rc = t.run();
-            const auto& st = t.state();
-            std::cout << "episodes " << st.episodes << ", iterations " << st.iteration
-                      << ", wall " << st.wall_s << " s, best held-out mean " << st.best_eval
-                      << " (iteration " << st.best_iteration << "), MB on the held-out set "
-                      << t.heldoutMbMean() << "\n";
-            return rc;
-        } catch (const std::exception& e) {
-            std::cerr << "rc2d learn: " << e.what() << "\n";
-            return 1;
-        }
-    };
+                   "Only write this many training starts (with difficulty A) to --starts-out")
+        ->check(integerIn(1, 10'000'000))
+        ->needs(starts_out);
+    return [o] { return runLearn(*o); };
 }
 
 const bool kRegistered = rc2d::agent::registerSubcommand(
