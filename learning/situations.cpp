@@ -2,11 +2,13 @@
 #include "learning/situations.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "sim/params/player_params.h"
 #include "sim/physics/rng.h"
 
 namespace rc2d::learn {
@@ -124,6 +126,13 @@ SituationParse situationFromJson(std::string_view line) {
     num("stamina", s.stamina, false);
     num("effort", s.effort, false);
     num("recovery", s.recovery, false);
+    if (!r.ok()) return r;
+    // Integers where the benchmark defines integers; a player type outside the server's 18
+    // would index past the model's types.
+    if (id != std::floor(id) || std::abs(id) > 9.0e15) r.error = "key 'id' is not an integer";
+    else if (const int types = params::PlayerParams{}.player_types;
+             type != std::floor(type) || type < 0 || type >= types)
+        r.error = "key 'player_type' must be an integer in 0.." + std::to_string(types - 1);
     s.id = static_cast<std::int64_t>(id);
     s.player_type = static_cast<int>(type);
     return r;
@@ -131,6 +140,11 @@ SituationParse situationFromJson(std::string_view line) {
 
 SituationSet readSituations(const std::string& path) {
     SituationSet set;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        set.error = path + ": is a directory, not a situations file (JSON Lines)";
+        return set;
+    }
     std::ifstream in(path);
     if (!in) {
         set.error = path + ": cannot open";
@@ -148,6 +162,12 @@ SituationSet readSituations(const std::string& path) {
             return set;
         }
         set.situations.push_back(p.situation);
+    }
+    if (in.bad()) {
+        set.error = path + ":" + std::to_string(n + 1) + ": read error";
+        set.situations.clear();
+    } else if (set.situations.empty()) {
+        set.error = path + ": no situations (the file is empty)";
     }
     return set;
 }

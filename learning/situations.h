@@ -29,7 +29,8 @@ struct SituationParse {
     std::string error;  ///< empty on success
     bool ok() const { return error.empty(); }
 };
-/// Parses one JSON Lines record; the required keys must be numbers.
+/// Parses one JSON Lines record; the required keys must be numbers (id and player_type
+/// integers, player_type one of the 18 server types).
 SituationParse situationFromJson(std::string_view line);
 
 /// A set read from a file, or an error naming the file and line.
@@ -38,7 +39,8 @@ struct SituationSet {
     std::string error;  ///< empty on success
     bool ok() const { return error.empty(); }
 };
-/// Reads a JSON Lines situation file (blank lines skipped).
+/// Reads a JSON Lines situation file (blank lines skipped); a directory, a file without any
+/// situation or a bad line is an error.
 SituationSet readSituations(const std::string& path);
 /// Writes a JSON Lines situation file; returns an error message, empty on success.
 std::string writeSituations(const std::string& path, const std::vector<Situation>& situations);

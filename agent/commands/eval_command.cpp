@@ -5,15 +5,18 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "learning/evaluation.h"
 #include "learning/situations.h"
+#include "valuefn/value_file.h"
 #include "skills/intercept/learnt_policy.h"
 
 namespace {
@@ -32,14 +35,34 @@ struct EvalArgs {
     std::string per_situation;
     int threads = 2;
     int limit = 0;
+    bool seeds_given = false;  ///< --seeds on the command line (it only applies with noise)
 };
+
+using rc2d::agent::fail;
+using rc2d::agent::warn;
+
+/// Policies that read a learnt model (the `model` option).
+bool usesModel(const std::string& name) { return name == "learnt" || name == "auto"; }
+
+/// The learnt model a spec of `learnt` or `auto` will load.
+std::string modelOf(const skills::PolicySpec& spec) {
+    const auto it = spec.options.find("model");
+    return it != spec.options.end() ? it->second : skills::defaultLearntModelPath();
+}
+
+/// "run NAME iteration N episodes E" from a learnt model's metadata, or "" if there is none.
+std::string modelNote(const std::string& path) {
+    const auto v = rc2d::valuefn::loadValue(path);
+    if (!v) return {};
+    std::istringstream in(v.value().metadata);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("note ", 0) == 0) return line.substr(5);
+    return {};
+}
 
 int runEval(const EvalArgs& a) {
     const learn::SituationSet set = learn::readSituations(a.situations);
-    if (!set.ok()) {
-        std::cerr << "rc2d eval: " << set.error << '\n';
-        return 1;
-    }
+    if (!set.ok()) return fail("eval", set.error);
     std::vector<learn::Situation> situations = set.situations;
     if (a.limit > 0 && static_cast<std::size_t>(a.limit) < situations.size())
         situations.resize(static_cast<std::size_t>(a.limit));
@@ -50,6 +73,9 @@ int runEval(const EvalArgs& a) {
     settings.action_set =
         a.action_set == "modern" ? skills::ActionSet::Modern : skills::ActionSet::Classic;
     settings.threads = a.threads;
+    if (a.seeds_given && !settings.noise)
+        warn("eval", "--seeds " + std::to_string(a.seeds) +
+                         " has no effect with --noise off (noise-free episodes are the same for every seed)");
 
     std::vector<skills::PolicySpec> specs;
     try {
@@ -57,7 +83,8 @@ int runEval(const EvalArgs& a) {
             specs = skills::defaultComparisonSpecs();
             specs.push_back({"oracle", {}});
             // The learnt policy (shipped model or --model) and the per-cycle arbiter join the
-            // table when a model loads; without one the table says so and goes on.
+            // table. A --model that does not load is an error; without --model a shipped model
+            // that does not load leaves the two rows out with a warning.
             skills::PolicySpec learnt{"learnt", {}};
             if (!a.model.empty()) {
                 learnt.options["model"] = a.model;
@@ -74,16 +101,43 @@ int runEval(const EvalArgs& a) {
                 if (a.action_set == "modern") arbiter.options["base"] = "omni";
                 specs.push_back(arbiter);
             } catch (const std::invalid_argument& e) {
-                std::cerr << "rc2d eval: no learnt row (" << e.what() << ")\n";
+                if (!a.model.empty()) return fail("eval", "--model " + a.model + ": " + e.what());
+                warn("eval", std::string("no learnt and auto rows: the shipped model does not load (") +
+                                 e.what() + ")");
             }
         } else {
             specs.push_back(skills::parsePolicySpec(a.policy));
-            if (!a.model.empty()) specs.back().options["model"] = a.model;
+            auto& spec = specs.back();
+            if (!a.model.empty()) {
+                if (usesModel(spec.name)) {
+                    if (spec.options.count("model") && spec.options["model"] != a.model)
+                        return fail("eval", "--model " + a.model + " and " + a.policy +
+                                                " name two different models");
+                    spec.options["model"] = a.model;
+                } else {
+                    warn("eval", "--model " + a.model + " is not used: policy " + spec.name +
+                                     " has no learnt model (learnt and auto have one)");
+                }
+            }
         }
-        for (const auto& s : specs) (void)skills::makeInterceptPolicy(s);  // validate early
+        for (const auto& s : specs) {
+            (void)skills::makeInterceptPolicy(s);  // validate early
+            // auto falls back to its base policy when its model does not load; in an
+            // evaluation that would be a silently different row.
+            if (s.name == "auto") {
+                const auto m = skills::LearntPolicy::fromFile(modelOf(s));
+                if (!m) return fail("eval", "policy " + s.str() + ": " + m.message());
+            }
+        }
     } catch (const std::invalid_argument& e) {
-        std::cerr << "rc2d eval: " << e.what() << '\n';
-        return 2;
+        return fail("eval", e.what());
+    }
+
+    // An output that cannot be written is an error before the runs, not after them.
+    std::ofstream per_situation;
+    if (!a.per_situation.empty()) {
+        per_situation.open(a.per_situation);
+        if (!per_situation) return fail("eval", "cannot write " + a.per_situation);
     }
 
     // mb is the reference of every paired comparison: run it once, first.
@@ -97,13 +151,9 @@ int runEval(const EvalArgs& a) {
         rows.push_back(learn::summarize(runs.back(), &mb_run, settings));
     }
 
-    if (!a.per_situation.empty()) {
-        std::ofstream out(a.per_situation);
-        for (const auto& r : runs) out << learn::perSituationJsonl(r);
-        if (!out) {
-            std::cerr << "rc2d eval: cannot write " << a.per_situation << '\n';
-            return 1;
-        }
+    if (per_situation.is_open()) {
+        for (const auto& r : runs) per_situation << learn::perSituationJsonl(r);
+        if (!per_situation.flush()) return fail("eval", "cannot write " + a.per_situation, 1);
     }
     if (a.json) {
         if (rows.size() == 1) {
@@ -122,6 +172,20 @@ int runEval(const EvalArgs& a) {
               << (settings.noise ? std::max(1, settings.seeds) : 1) << ", action set "
               << a.action_set << "\n"
               << learn::formatTable(rows);
+    // Say which model the learnt rows come from (a row alone does not tell): with --policy all
+    // and --action-set modern it is not the default model but the modern-trained one.
+    std::set<std::string> models;
+    for (const auto& s : specs)
+        if (usesModel(s.name)) models.insert(modelOf(s));
+    for (const auto& m : models) {
+        const std::string note = modelNote(m);
+        std::cout << "learnt model: " << m << (note.empty() ? "" : " (" + note + ")");
+        if (a.policy == "all" && a.model.empty() && a.action_set == "modern" &&
+            m != skills::defaultLearntModelPath())
+            std::cout << "; trained with the modern action set, not the default model "
+                      << skills::defaultLearntModelPath() << " (--model to use that one here)";
+        std::cout << "\n";
+    }
     int violations = 0;
     for (const auto& r : rows) violations += r.action_violations;
     if (violations > 0) std::cout << "WARNING: " << violations << " commands outside the action set\n";
@@ -129,21 +193,27 @@ int runEval(const EvalArgs& a) {
 }
 
 std::function<int()> setupEval(CLI::App& app) {
+    using rc2d::agent::integerIn;
     auto a = std::make_shared<EvalArgs>();
     app.add_option("--situations", a->situations, "situation set (JSON Lines)")->required();
     app.add_option("--policy", a->policy,
-                   "policy spec name[:k=v,...] (mb, cmu, newton, omni, oracle, ...) or all");
-    app.add_option("--model", a->model, "model file for a learnt policy");
+                   "policy spec name[:k=v,...] (mb, cmu, newton, omni, oracle, learnt, auto) or all");
+    app.add_option("--model", a->model,
+                   "model file for the learnt and auto policies (ignored with a warning by others)");
     app.add_option("--noise", a->noise, "noise off|on")->check(CLI::IsMember({"off", "on"}));
-    app.add_option("--seeds", a->seeds, "noise seeds (noise on)")->check(CLI::PositiveNumber);
+    auto* seeds = app.add_option("--seeds", a->seeds, "noise seeds (noise on)")->check(integerIn(1, 1000));
     app.add_option("--action-set", a->action_set, "classic|modern")
         ->check(CLI::IsMember({"classic", "modern"}));
     app.add_flag("--json", a->json, "one JSON object on stdout");
     app.add_option("--per-situation", a->per_situation, "write one JSON line per situation");
     app.add_option("--threads", a->threads, "worker threads (results do not depend on it)")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--limit", a->limit, "use only the first N situations");
-    return [a] { return runEval(*a); };
+        ->check(integerIn(1, 256));
+    app.add_option("--limit", a->limit, "use only the first N situations")
+        ->check(rc2d::agent::integerAtLeast(1));
+    return [a, seeds] {
+        a->seeds_given = seeds->count() > 0;
+        return runEval(*a);
+    };
 }
 
 const bool kRegistered = rc2d::agent::registerSubcommand(

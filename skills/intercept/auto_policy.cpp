@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/auto_policy.h"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -93,7 +94,13 @@ std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std:
     for (const auto& [k, v] : options) {
         if (k == "base") base = v;
         else if (k == "model") model = v;
-        else if (k == "horizon") cfg.horizon = std::stoi(v);
+        else if (k == "horizon") {
+            int h = 0;
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), h);
+            if (ec != std::errc() || ptr != v.data() + v.size() || h < 1 || h > 1000)
+                throw std::invalid_argument("auto: option horizon needs an integer in 1..1000, got '" + v + "'");
+            cfg.horizon = h;
+        }
         else throw std::invalid_argument("auto: unknown option '" + k + "'");
     }
     if (base != "mb" && base != "omni") throw std::invalid_argument("auto: base must be mb or omni");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/intercept_factory.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,7 +37,7 @@ double number(const std::string& name, const std::string& key, const std::string
     try {
         std::size_t used = 0;
         const double x = std::stod(v, &used);
-        if (used != v.size()) throw std::invalid_argument(v);
+        if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(v);
         return x;
     } catch (const std::exception&) {
         throw std::invalid_argument("policy " + name + ": option " + key + " needs a number, got '" +
