@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "learning/situations.h"
 
@@ -19,17 +20,15 @@ struct SituationsArgs {
 
 std::function<int()> setupSituations(CLI::App& app) {
     auto args = std::make_shared<SituationsArgs>();
-    app.add_option("--count", args->count, "number of situations")->check(CLI::PositiveNumber);
-    app.add_option("--seed", args->seed, "generator seed");
+    app.add_option("--count", args->count, "number of situations")
+        ->check(rc2d::agent::integerIn(1, 10'000'000));
+    app.add_option("--seed", args->seed, "generator seed")->check(rc2d::agent::integerAtLeast(0));
     app.add_option("--out", args->out, "output JSON Lines file")->required();
     return [args] {
         const auto sp = rc2d::params::ServerParams::v19Defaults();
         const auto set = rc2d::learn::generateSituations(args->count, args->seed, sp);
         const std::string err = rc2d::learn::writeSituations(args->out, set);
-        if (!err.empty()) {
-            std::cerr << "rc2d situations: " << err << '\n';
-            return 1;
-        }
+        if (!err.empty()) return rc2d::agent::fail("situations", err, 1);
         std::cout << "wrote " << set.size() << " situations (seed " << args->seed << ") to "
                   << args->out << '\n';
         return 0;
