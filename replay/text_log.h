@@ -55,7 +55,8 @@ struct TextLog {
 
 /// Reads a text log (gzip or plain). A line without the "TIME,STOPPAGE<TAB>" prefix, or whose
 /// time goes backwards, stops the reader there with an error naming the line; everything
-/// before is kept. Commands a client got wrong are counted in unparsed, not errors.
+/// before is kept. Commands a client got wrong are counted in unparsed, not errors. An empty
+/// file is an error (line 0).
 ReadResult<TextLog> readTextLog(const std::string& path);
 
 /// Parses one client message "(dash 100)(turn_neck 30)(done)" into out (appending).

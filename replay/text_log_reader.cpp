@@ -238,6 +238,7 @@ ReadResult<TextLog> readTextLog(const std::string& path) {
         ++log.player_lines;
     }
     if (src.error()) result.error = src.error();
+    else if (src.lineNumber() == 0) result.error = LogError{0, "empty file"};
     return result;
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "replay/fidelity.h"
 #include "replay/report.h"
@@ -18,6 +19,7 @@
 #include "replay/text_log.h"
 #ifdef RC2D_REPLAY_WITH_SKILLS
 #include "replay/skill_report.h"
+#include "skills/intercept/intercept_factory.h"
 #endif
 
 namespace {
@@ -35,7 +37,11 @@ struct ReplayArgs {
     int max_cycles = 50;
     int threads = 2;
     double min_ball_speed = 0.1;
+    bool allow_partial = false;
 };
+
+using rc2d::agent::fail;
+using rc2d::agent::warn;
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -44,12 +50,28 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 int runReplay(const ReplayArgs& a) {
     using namespace rc2d::replay;
     const auto t0 = std::chrono::steady_clock::now();
+#ifdef RC2D_REPLAY_WITH_SKILLS
+    // A bad policy spec is a usage error: say so before reading a large log.
+    if (!a.skill.empty()) (void)rc2d::skills::makeInterceptPolicy(rc2d::skills::parsePolicySpec(a.policy));
+#endif
+    std::ofstream report;
+    if (!a.report.empty()) {
+        report.open(a.report);
+        if (!report) return fail("replay", "cannot write " + a.report);
+    }
     auto game = readGameLog(a.rcg);
     if (game.error) {
-        std::cerr << "rc2d replay: " << game.error->describe(a.rcg) << '\n';
-        if (game.value.frames.empty()) return 1;
-        std::cerr << "rc2d replay: continuing with the " << game.value.frames.size()
-                  << " frames read before that line\n";
+        // A log cut short (a crash, a copy in progress) is refused unless asked for: a report
+        // over part of a match must not pass for the whole.
+        if (game.value.frames.empty()) return fail("replay", game.error->describe(a.rcg));
+        if (!a.allow_partial)
+            return fail("replay", game.error->describe(a.rcg) + "; only " +
+                                      std::to_string(game.value.frames.size()) +
+                                      " frames could be read (--allow-partial to replay them)");
+        warn("replay", game.error->describe(a.rcg) + "; --allow-partial: continuing with the " +
+                           std::to_string(game.value.frames.size()) + " frames read before that line");
+    } else if (game.value.frames.empty()) {
+        return fail("replay", a.rcg + ": no (show ...) frames in the game log");
     }
     ReportSource src;
     src.rcg_path = a.rcg;
@@ -58,9 +80,16 @@ int runReplay(const ReplayArgs& a) {
     if (!a.rcl.empty()) {
         text = readTextLog(a.rcl);
         if (text.error) {
-            std::cerr << "rc2d replay: " << text.error->describe(a.rcl) << '\n';
-            std::cerr << "rc2d replay: continuing with the " << text.value.cycles.size()
-                      << " cycles read before that line\n";
+            if (text.value.player_lines == 0) return fail("replay", text.error->describe(a.rcl));
+            if (!a.allow_partial)
+                return fail("replay", text.error->describe(a.rcl) + "; only " +
+                                          std::to_string(text.value.cycles.size()) +
+                                          " cycles could be read (--allow-partial to use them)");
+            warn("replay", text.error->describe(a.rcl) + "; --allow-partial: continuing with the " +
+                               std::to_string(text.value.cycles.size()) + " cycles read before that line");
+        } else if (text.value.player_lines == 0) {
+            return fail("replay", a.rcl + ": no player commands ('TIME,STOPPAGE<TAB>Recv TEAM_UNUM: ...' lines) "
+                                  "in the text log");
         }
         src.rcl_path = a.rcl;
         src.rcl_player_lines = text.value.player_lines;
@@ -89,8 +118,7 @@ int runReplay(const ReplayArgs& a) {
         const auto results = replaySkill(game.value, situations, model, so);
         writeSkillSection(out, game.value, situations, results, so, secondsSince(ts));
 #else
-        std::cerr << "rc2d replay: this build has no skills/learning layer, --skill unavailable\n";
-        return 1;
+        return fail("replay", "this build has no skills/learning layer, --skill unavailable");
 #endif
     }
     if (!a.rcl.empty()) {
@@ -99,23 +127,18 @@ int runReplay(const ReplayArgs& a) {
         writeFidelitySection(out, fid);
         std::cerr << "rc2d replay: fidelity check " << secondsSince(tf) << " s\n";
     }
-    if (a.report.empty()) {
-        std::cout << out.str();
-    } else {
-        std::ofstream f(a.report);
-        if (!f) {
-            std::cerr << "rc2d replay: cannot write " << a.report << '\n';
-            return 1;
-        }
-        f << out.str();
-        // The summary tables go to stdout as well; the per-situation lines only to the file.
-        std::istringstream in(out.str());
-        std::string line;
-        bool per_situation = false;
-        while (std::getline(in, line)) {
-            if (line.rfind("### ", 0) == 0) per_situation = line == "### per situation";
-            if (!per_situation) std::cout << line << '\n';
-        }
+    if (report.is_open()) {
+        report << out.str();
+        if (!report.flush()) return fail("replay", "cannot write " + a.report, 1);
+    }
+    // The summary tables go to stdout; with --report the per-situation lines only to the file.
+    // Names and messages come from the log: never raw bytes on the terminal.
+    std::istringstream in(out.str());
+    std::string line;
+    bool per_situation = false;
+    while (std::getline(in, line)) {
+        if (line.rfind("### ", 0) == 0) per_situation = line == "### per situation";
+        if (!per_situation || a.report.empty()) std::cout << rc2d::agent::printable(line, 1 << 20) << '\n';
     }
     std::cerr << "rc2d replay: " << game.value.frames.size() << " frames, " << situations.size()
               << " situations; reading " << read_s << " s, total " << secondsSince(t0) << " s\n";
@@ -124,32 +147,49 @@ int runReplay(const ReplayArgs& a) {
 
 std::function<int()> setupReplay(CLI::App& app) {
     auto a = std::make_shared<ReplayArgs>();
+    using rc2d::agent::integerIn;
     app.add_option("match", a->rcg, "Game log MATCH.rcg or MATCH.rcg.gz (ULG4, ULG5, ULG6)")
-        ->required();
+        ->required()
+        ->check(rc2d::agent::nonEmptyFile());
     app.add_option("--rcl", a->rcl,
-                   "Text log MATCH.rcl[.gz]: adds the one-step physics fidelity check");
-    app.add_option("--skill", a->skill, "Skill to replay the situations with")
-        ->check(CLI::IsMember({"intercept"}));
+                   "Text log MATCH.rcl[.gz]: adds the one-step physics fidelity check")
+        ->check(rc2d::agent::nonEmptyFile());
+    app.add_flag("--allow-partial", a->allow_partial,
+                 "Replay what could be read from a log that is cut short or corrupt (else an error)");
+    auto* skill = app.add_option("--skill", a->skill, "Skill to replay the situations with")
+                      ->check(CLI::IsMember({"intercept"}));
+    // The options of the skill replay need --skill: given alone they would be ignored.
     app.add_option("--policy", a->policy, "Intercept policy spec (mb, omni, cmu, newton, learnt, ...)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->needs(skill);
     app.add_option("--team", a->team, "Replay only this team's players")
-        ->check(CLI::IsMember({"l", "r"}));
+        ->check(CLI::IsMember({"l", "r"}))
+        ->needs(skill);
     app.add_option("--report", a->report,
                    "Write the full report (with per-situation lines) here; stdout gets the summary");
     app.add_option("--action-set", a->action_set, "classic (turn, forward dash) or modern")
         ->check(CLI::IsMember({"classic", "modern"}))
-        ->capture_default_str();
+        ->capture_default_str()
+        ->needs(skill);
     app.add_flag("--noise-free", a->noise_free,
-                 "Replay episodes without noise (default: the match's noisy parameters)");
-    app.add_option("--seed", a->seed, "Noise seed of the replayed episodes")->capture_default_str();
+                 "Replay episodes without noise (default: the match's noisy parameters)")
+        ->needs(skill);
+    app.add_option("--seed", a->seed, "Noise seed of the replayed episodes")
+        ->capture_default_str()
+        ->check(rc2d::agent::integerAtLeast(0))
+        ->needs(skill);
     app.add_option("--max-cycles", a->max_cycles,
                    "Episode limit (the benchmark uses 100; recorded phases are far shorter)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerIn(1, 10000))
+        ->needs(skill);
     app.add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerIn(1, 256));
     app.add_option("--min-ball-speed", a->min_ball_speed,
                    "A loose-ball phase needs at least this ball speed at its start (m/cycle)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(rc2d::agent::numberIn(0.0, 10.0));
     return [a] { return runReplay(*a); };
 }
 
