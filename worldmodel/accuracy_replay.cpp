@@ -83,7 +83,12 @@ AccuracyReplay replayAccuracy(std::istream& in) {
 
     std::string line;
     while (std::getline(in, line)) {
-        if (line.size() < 2 || (line[0] != 'R' && line[0] != 'S') || line[1] != ' ') continue;
+        ++result.lines;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (line.size() < 2 || (line[0] != 'R' && line[0] != 'S') || line[1] != ' ') {
+            if (result.bad_lines++ == 0) result.first_bad = line + ": expected 'R DATAGRAM' or 'S DATAGRAM'";
+            continue;
+        }
         const std::string_view text = std::string_view(line).substr(2);
         if (line[0] == 'S') {
             if (pending_sample) takeSample();

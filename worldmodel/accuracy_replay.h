@@ -28,9 +28,10 @@ struct AccuracySample {
 /// "S <datagram>" sent) through a WorldModel exactly as the player fed it, and compares the
 /// belief at each decision point with the (fullstate ...) of the same cycle. Cycles before
 /// kick-off and after a goal (when a move has just been applied) are skipped. Lines that do
-/// not parse are counted in `bad_lines`.
+/// not parse (or are neither R nor S lines) are counted in `bad_lines`.
 struct AccuracyReplay {
     std::vector<AccuracySample> samples;
+    int lines = 0;  ///< lines read
     int bad_lines = 0;
     std::string first_bad;  ///< the first line that did not parse, with the parser's message
     int fullstates = 0;

@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "worldmodel/accuracy_replay.h"
 
@@ -22,7 +23,10 @@ struct Args {
     bool json = false;
     double ball_max_dist = 1e9;
     std::string csv;
+    bool allow_partial = false;
 };
+
+using rc2d::agent::fail;
 
 /// Nearest-rank percentile of an unsorted sample (p in [0, 1]).
 double percentile(std::vector<double> v, double p) {
@@ -45,11 +49,14 @@ std::function<int()> setup(CLI::App& app) {
     auto a = std::make_shared<Args>();
     app.add_option("recordings", a->files, "files written by rc2d play --record")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(rc2d::agent::nonEmptyFile());
     app.add_flag("--json", a->json, "print JSON instead of a table");
     app.add_option("--ball-max-dist", a->ball_max_dist,
-                   "ball errors only for cycles with the ball nearer than this (m)");
+                   "ball errors only for cycles with the ball nearer than this (m)")
+        ->check(rc2d::agent::numberIn(0.0, 1e9));
     app.add_option("--csv", a->csv, "also write every sample to this CSV file");
+    app.add_flag("--allow-partial", a->allow_partial,
+                 "skip lines that do not parse (else the first one is an error)");
     return [a] {
         using rc2d::wm::AccuracySample;
         std::map<std::string, std::vector<AccuracySample>> by_view;
@@ -57,12 +64,24 @@ std::function<int()> setup(CLI::App& app) {
         std::ofstream csv;
         if (!a->csv.empty()) {
             csv.open(a->csv);
+            if (!csv) return fail("wm-accuracy", "cannot write " + a->csv);
             csv << "file,time,view,saw,self_pos_err,self_vel_err,body_err_deg,ball_known,ball_dist,"
                    "ball_seen_ago,ball_pos_err,ball_vel_err\n";
         }
         for (const auto& f : a->files) {
             std::ifstream in(f);
+            if (!in) return fail("wm-accuracy", f + ": cannot open");
             const auto r = rc2d::wm::replayAccuracy(in);
+            // A file that is not a recording, or one cut short, must not pass for a result.
+            if (r.bad_lines > 0 && !a->allow_partial)
+                return fail("wm-accuracy", f + ": " + std::to_string(r.bad_lines) + " of " +
+                                               std::to_string(r.lines) + " lines do not parse; the first: " +
+                                               r.first_bad.substr(0, 200) + " (--allow-partial to skip them)");
+            if (r.samples.empty())
+                return fail("wm-accuracy", f + ": no cycle to compare (" + std::to_string(r.lines) + " lines, " +
+                                               std::to_string(r.fullstates) +
+                                               " fullstates): not a recording of `rc2d play --record` "
+                                               "with fullstate on?");
             if (csv.is_open())
                 for (const auto& s : r.samples)
                     csv << f << ',' << s.time << ',' << viewName(s.view) << ',' << s.saw_this_cycle
@@ -70,7 +89,9 @@ std::function<int()> setup(CLI::App& app) {
                         << ',' << s.ball_known << ',' << s.ball_dist << ',' << s.ball_seen_ago << ','
                         << s.ball_pos_err << ',' << s.ball_vel_err << '\n';
             bad += r.bad_lines;
-            if (r.bad_lines > 0) std::cerr << f << ": first bad line: " << r.first_bad.substr(0, 200) << "\n";
+            if (r.bad_lines > 0)
+                rc2d::agent::warn("wm-accuracy", f + ": skipped " + std::to_string(r.bad_lines) +
+                                                     " lines that do not parse; the first: " + r.first_bad.substr(0, 200));
             for (const auto& s : r.samples) by_view[viewName(s.view)].push_back(s);
         }
         nlohmann::json out = nlohmann::json::object();
@@ -104,7 +125,8 @@ std::function<int()> setup(CLI::App& app) {
                                s["n"].get<std::size_t>(), s["median"].get<double>(),
                                s["p95"].get<double>());
         }
-        if (bad > 0) std::cerr << "wm-accuracy: " << bad << " lines did not parse\n";
+        if (bad > 0) rc2d::agent::warn("wm-accuracy", std::to_string(bad) + " lines did not parse (skipped)");
+        if (csv.is_open() && !csv.flush()) return fail("wm-accuracy", "cannot write " + a->csv, 1);
         return 0;
     };
 }
