@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "sim/trace/replay.h"
 
@@ -23,27 +24,28 @@ struct Options {
     std::uint64_t seed = 1;
 };
 
+/// "FILE:LINE: message", or "FILE: message" for an error about the whole file.
+std::string describe(const std::string& path, const rc2d::trace::Error& e) {
+    return path + (e.line > 0 ? ":" + std::to_string(e.line) : std::string()) + ": " + e.message;
+}
+
 int runSimcheck(const Options& o) {
     using namespace rc2d::trace;
+    using rc2d::agent::fail;
     auto loaded = loadTrace(o.trace);
-    if (auto* e = std::get_if<Error>(&loaded)) {
-        std::cerr << "simcheck: " << o.trace << ":" << e->line << ": " << e->message << "\n";
-        return 2;
-    }
+    if (auto* e = std::get_if<Error>(&loaded)) return fail("simcheck", describe(o.trace, *e));
     const Trace& trace = std::get<Trace>(loaded);
     const std::string hs_path = o.handshake.empty() ? handshakePathFor(o.trace) : o.handshake;
     auto hs = loadHandshake(hs_path);
-    if (auto* e = std::get_if<Error>(&hs)) {
-        std::cerr << "simcheck: " << hs_path << ":" << e->line << ": " << e->message << "\n";
-        return 2;
-    }
+    if (auto* e = std::get_if<Error>(&hs)) return fail("simcheck", describe(hs_path, *e));
     const Handshake& h = std::get<Handshake>(hs);
     for (const auto& r : trace.records) {
-        if (r.before.player.type < 0 || static_cast<std::size_t>(r.before.player.type) >= h.types.size()) {
-            std::cerr << "simcheck: " << o.trace << ":" << r.line << ": player type " << r.before.player.type
-                      << " not in the handshake\n";
-            return 2;
-        }
+        auto known = [&](int type) { return type >= 0 && static_cast<std::size_t>(type) < h.types.size(); };
+        bool ok = known(r.before.player.type);
+        for (const auto& p : r.before.others) ok = ok && known(p.type);
+        if (!ok)
+            return fail("simcheck", o.trace + ":" + std::to_string(r.line) + ": a player type not in the handshake " +
+                                        hs_path + " (" + std::to_string(h.types.size()) + " types)");
     }
     const auto model = rc2d::physics::Model::withTypes(h.server, h.types);
     const ReplayReport rep = replayTrace(trace, model, o.seed);
@@ -84,12 +86,15 @@ int runSimcheck(const Options& o) {
 
 std::function<int()> setupSimcheck(CLI::App& app) {
     auto opts = std::make_shared<Options>();
-    app.add_option("--trace", opts->trace, "physics trace (JSON Lines, tests/data/physics format)")->required();
+    app.add_option("--trace", opts->trace, "physics trace (JSON Lines, tests/data/physics format)")
+        ->required()
+        ->check(rc2d::agent::nonEmptyFile());
     app.add_option("--handshake", opts->handshake,
                    "player handshake with server_param and player_type lines "
                    "(default: <trace stem>_player_handshake.txt)");
     app.add_flag("--json", opts->json, "print the report as JSON");
-    app.add_option("--seed", opts->seed, "seed of the model's random generator (noisy traces)");
+    app.add_option("--seed", opts->seed, "seed of the model's random generator (noisy traces)")
+        ->check(rc2d::agent::integerAtLeast(0));
     return [opts] { return runSimcheck(*opts); };
 }
 

@@ -52,7 +52,7 @@ bool readPairs(const detail::Node& msg, Struct& s, const std::vector<params::Par
 
 Result<Handshake> loadHandshake(const std::string& path) {
     std::ifstream in(path);
-    if (!in) return Error{0, "cannot open " + path};
+    if (!in) return Error{0, "cannot open"};
     Handshake h;
     std::vector<std::string> type_lines;
     std::string line;
@@ -71,7 +71,7 @@ Result<Handshake> loadHandshake(const std::string& path) {
             types.emplace_back(n, line);
         }
     }
-    if (!have_server) return Error{n, "no (server_param ...) line in " + path};
+    if (!have_server) return Error{0, "no (server_param ...) line: not a player handshake"};
     for (const auto& [ln, text] : types) {
         const auto node = detail::parseSexp(text);
         // Unlisted fields keep the type-0 values under these server parameters.

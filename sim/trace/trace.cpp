@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "sim/trace/trace.h"
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -44,6 +46,12 @@ bool readSnapshot(const json& j, Snapshot& s, std::string& err) {
         for (const auto& oj : j["others"]) {
             ObservedPlayer o;
             if (!readPlayer(oj, o, err)) return false;
+            const auto side = oj.find("side");
+            const auto unum = oj.find("unum");
+            if ((side != oj.end() && !side->is_string()) || (unum != oj.end() && !unum->is_number_integer())) {
+                err = "'others': side must be a string and unum an integer";
+                return false;
+            }
             o.left = oj.value("side", "l") != "r";
             o.unum = oj.value("unum", 0);
             s.others.push_back(std::move(o));
@@ -64,6 +72,10 @@ bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
         return false;
     double type = 0;
     if (!num(p, "type", type, err)) return false;
+    if (type != std::floor(type) || type < 0 || type > 1000) {
+        err = "'type' must be a player type id (an integer in 0..1000)";
+        return false;
+    }
     o.type = static_cast<int>(type);
     if (p.contains("flags") && p["flags"].is_array()) {
         for (const auto& f : p["flags"]) {
@@ -182,8 +194,11 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
     } catch (const json::exception& e) {
         return Error{line, std::string("bad header field: ") + e.what()};
     }
-    if (!j.contains("before") || !readSnapshot(j["before"], r.before, err)) return Error{line, "before: " + err};
-    if (!j.contains("after") || !readSnapshot(j["after"], r.after, err)) return Error{line, "after: " + err};
+    if (!j.contains("before") || !j.contains("after"))
+        return Error{line, "not a physics trace record: it needs the keys 'before' and 'after' (and "
+                           "'command'; the format of tests/data/physics/*.jsonl)"};
+    if (!readSnapshot(j["before"], r.before, err)) return Error{line, "before: " + err};
+    if (!readSnapshot(j["after"], r.after, err)) return Error{line, "after: " + err};
     if (j.contains("trainer") && j["trainer"].is_array()) {
         for (const auto& t : j["trainer"]) {
             if (!t.is_string()) return Error{line, "trainer entries must be strings"};
@@ -209,6 +224,8 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
     auto cmds = parseCommands(r.command_texts);
     if (auto* e = std::get_if<Error>(&cmds)) return Error{line, e->message};
     r.commands = std::get<physics::PlayerCommands>(cmds);
+    const auto fs_it = j.find("fullstate_after");
+    if (fs_it != j.end() && !fs_it->is_string()) return Error{line, "fullstate_after must be a string"};
     const std::string fs = j.value("fullstate_after", "");
     r.goalie = fs.find("((p l 1 g ") != std::string::npos || fs.find("((p r 1 g ") != std::string::npos;
     r.left_side = fs.find("((p r ") == std::string::npos;
@@ -216,8 +233,10 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
 }
 
 Result<Trace> loadTrace(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return Error{0, path + " is a directory, not a trace"};
     std::ifstream in(path);
-    if (!in) return Error{0, "cannot open " + path};
+    if (!in) return Error{0, "cannot open"};
     Trace t;
     t.path = path;
     std::string line;
@@ -232,7 +251,7 @@ Result<Trace> loadTrace(const std::string& path) {
         if (rec.pmode_after != "play_on") left_play_on = true;
         t.records.push_back(std::move(rec));
     }
-    if (t.records.empty()) return Error{n, "no records in " + path};
+    if (t.records.empty()) return Error{0, "no records (the file holds only blank lines)"};
     t.referees = left_play_on;
     // The meta file names the server's options: coach mode without coach_w_referee removes
     // the referees (Stadium::init).
