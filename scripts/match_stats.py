@@ -16,8 +16,9 @@ per-player decision-time files (stats/team_<side>_<unum>.ms) and prints:
     last, over play_on cycles), and loose balls: after at least 3 play_on cycles in which
     nobody controlled the ball, which team got it first;
   * decision time per team (median, p99 over all players' cycles).
-Usage: match_stats.py DIR [--json]
+Usage: match_stats.py [--json] DIR
 """
+import argparse
 import glob
 import json
 import math
@@ -181,11 +182,19 @@ def decision_times(out):
 
 
 def main():
-    if len(sys.argv) < 2:
-        print(__doc__)
-        return 2
-    out = sys.argv[1]
-    kickable, shows, names, score = read_rcg(os.path.join(out, "match.rcg"))
+    ap = argparse.ArgumentParser(
+        prog="match_stats.py", description=__doc__.split("\nUsage:")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir", metavar="DIR", help="a match directory written by scripts/match.sh -o DIR")
+    ap.add_argument("--json", action="store_true", help="print the statistics as JSON")
+    args = ap.parse_args()
+    out = args.dir
+    rcg = os.path.join(out, "match.rcg")
+    if not os.path.isfile(rcg):
+        ap.error("%s: no match.rcg (not a directory written by scripts/match.sh?)" % out)
+    kickable, shows, names, score = read_rcg(rcg)
+    if not shows:
+        ap.error("%s: no (show ...) lines: not a ULG5/6 game log" % rcg)
     play_on, control, possession, loose = ball_stats(kickable, shows)
     rcl = os.path.join(out, "match.rcl")
     late, missing, cycles = read_rcl(rcl, names) if os.path.exists(rcl) else ({}, {}, 0)
@@ -200,7 +209,7 @@ def main():
         "error_replies": {names[0]: errors["left"], names[1]: errors["right"]},
         "decision_time": {names[0]: times.get("l"), names[1]: times.get("r")},
     }
-    if "--json" in sys.argv:
+    if args.json:
         print(json.dumps(res, indent=1))
         return 0
     ln, rn = names

@@ -11,12 +11,24 @@ import argparse
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    # setup.sh installs python3-matplotlib (and numpy) for the system interpreter, the one in the
+    # shebang: another python3 first on PATH may not have them.
+    sys.exit("%s: matplotlib is not installed for %s; run scripts/setup.sh (python3-matplotlib) "
+             "or start the script as scripts/%s (/usr/bin/python3)"
+             % (os.path.basename(__file__), sys.executable, os.path.basename(__file__)))
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import numpy as np
+try:
+    import numpy as np
+except ImportError:
+    sys.exit("plot_fig2_map.py: numpy is not installed for %s; run scripts/setup.sh (python3-numpy)"
+             % sys.executable)
 
 
 def run_eval(rc2d, sits, policy, model, per, action_set):

@@ -10,8 +10,17 @@ usage: scripts/plot_start_distribution.py --out docs/figures/starts.png \
 import argparse
 import json
 import math
+import os
+import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    # setup.sh installs python3-matplotlib (and numpy) for the system interpreter, the one in the
+    # shebang: another python3 first on PATH may not have them.
+    sys.exit("%s: matplotlib is not installed for %s; run scripts/setup.sh (python3-matplotlib) "
+             "or start the script as scripts/%s (/usr/bin/python3)"
+             % (os.path.basename(__file__), sys.executable, os.path.basename(__file__)))
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
