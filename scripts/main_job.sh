@@ -12,6 +12,9 @@ for actions in classic modern; do
   echo "== rc2d eval --situations $SET --policy all --action-set $actions"
   "$BIN" eval --situations "$SET" --policy all --action-set "$actions"
 done
+echo "(the modern table's learnt* and auto* rows use models/learnt_intercept_modern.rc2dv, the"
+echo " paper-style 6-24-1 MLP of the first session, an older and much weaker model than the"
+echo " policy-iteration model of the classic table; docs/results.md \"Learning\")"
 for trace in tests/data/physics/noisefree.jsonl tests/data/physics/goalie_catch.jsonl; do
   echo "== rc2d simcheck --trace $trace"
   "$BIN" simcheck --trace "$trace"

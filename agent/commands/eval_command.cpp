@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -170,16 +170,23 @@ int runEval(const EvalArgs& a) {
     std::cout << "situations " << a.situations << " (n=" << situations.size() << "), noise "
               << (settings.noise ? "on" : "off") << ", seeds "
               << (settings.noise ? std::max(1, settings.seeds) : 1) << ", action set "
-              << a.action_set << "\n"
-              << learn::formatTable(rows);
-    // Say which model the learnt rows come from (a row alone does not tell): with --policy all
-    // and --action-set modern it is not the default model but the modern-trained one.
-    std::set<std::string> models;
-    for (const auto& s : specs)
-        if (usesModel(s.name)) models.insert(modelOf(s));
-    for (const auto& m : models) {
+              << a.action_set << "\n";
+    // A row with a model file is named without its path (which would break the table's columns)
+    // and the line below the table says which model it is: a row alone does not tell, and with
+    // --policy all --action-set modern it is not the default model but the modern-trained one.
+    std::vector<learn::EvalSummary> shown = rows;
+    std::map<std::string, bool> models;  // path -> named by a model option (rows marked *)
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if (!usesModel(specs[i].name)) continue;
+        skills::PolicySpec named = specs[i];
+        const bool option = named.options.erase("model") > 0;
+        models[modelOf(specs[i])] |= option;
+        if (option) shown[i].policy = named.str() + "*";
+    }
+    std::cout << learn::formatTable(shown);
+    for (const auto& [m, starred] : models) {
         const std::string note = modelNote(m);
-        std::cout << "learnt model: " << m << (note.empty() ? "" : " (" + note + ")");
+        std::cout << "learnt model" << (starred ? " (*)" : "") << ": " << m << (note.empty() ? "" : " (" + note + ")");
         if (a.policy == "all" && a.model.empty() && a.action_set == "modern" &&
             m != skills::defaultLearntModelPath())
             std::cout << "; trained with the modern action set, not the default model "

@@ -94,9 +94,17 @@ TEST_F(CliTest, EvalSaysWhichModelTheLearntRowsUse) {
                             "modern"},
                            {.timeout = std::chrono::milliseconds(240000)});
     ASSERT_EQ(o.status, 0) << o.describe();
-    EXPECT_NE(o.out.find("learnt model: "), std::string::npos) << o.out;
-    EXPECT_NE(o.out.find("learnt_intercept_modern.rc2dv"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("\nlearnt* "), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("\nauto:base=omni* "), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("\nlearnt model (*): "), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("learnt_intercept_modern.rc2dv (run mlp_modern"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("trained with the modern action set, not the default model"), std::string::npos) << o.out;
+    // The classic table uses the default model, and says which.
+    const auto c = runRc2d({"eval", "--situations", kCanonical, "--limit", "2", "--policy", "learnt"});
+    ASSERT_EQ(c.status, 0) << c.describe();
+    EXPECT_NE(c.out.find("\nlearnt "), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("\nlearnt model: "), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("learnt_intercept.rc2dv (run api_kinematic5_contenders"), std::string::npos) << c.out;
 }
 
 
