@@ -16,8 +16,8 @@
 #include "agent/subcommand.h"
 #include "learning/evaluation.h"
 #include "learning/situations.h"
-#include "valuefn/value_file.h"
 #include "skills/intercept/learnt_policy.h"
+#include "valuefn/value_file.h"
 
 namespace {
 
