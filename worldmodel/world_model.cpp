@@ -220,10 +220,60 @@ void WorldModel::applyBallObservation(const net::SeenBall& b) {
         ball_filter_.updateVelocity(v, rv);
     }
     ball_.cycles_since_seen = 0;
+    ball_.lost = false;
+}
+
+void WorldModel::onFullstate(const net::Fullstate& fs) {
+    if (!have_time_ || fs.time != time_) return;  // not this cycle's (sense_body starts one)
+    fullstate_time_ = fs.time;
+    constexpr double kTiny = 1e-8;  // fullstate prints 6 significant digits
+    std::vector<PlayerBelief> others;
+    for (const auto& p : fs.players) {
+        const Vec2 pos = toWorld({p.x, p.y});  // the mirror is its own inverse
+        const Vec2 vel = toWorld({p.vx, p.vy});
+        const double body = toWorldRad(degToRad(p.body_deg));
+        if (p.side == side_ && p.unum == unum_) {
+            self_.pos = pos;
+            self_.vel = vel;
+            self_.body_rad = body;
+            self_.neck_rad = degToRad(p.neck_deg);
+            neck_lo_deg_ = neck_hi_deg_ = p.neck_deg;
+            self_.cov = {kTiny, 0, 0, 0, kTiny, 0, 0, 0, kTiny};
+            self_.localized = true;
+            self_.cycles_since_seen = 0;
+            self_.stamina = p.stamina;
+            self_.effort = p.effort;
+            if (p.type >= 0 && p.type < static_cast<int>(types_.size())) self_.type = p.type;
+            self_.view_width = fs.view_width;
+            continue;
+        }
+        PlayerBelief b;
+        b.teammate = p.side == side_;
+        b.unum = p.unum;
+        b.goalie = p.goalie;
+        b.pos = pos;
+        b.vel = vel;
+        b.vel_known = true;
+        b.body_rad = body;
+        b.type = p.type;
+        b.time_seen = time_;
+        others.push_back(b);
+    }
+    players_ = std::move(others);
+    ball_filter_.reset(toWorld({fs.ball_x, fs.ball_y}), Cov2{kTiny, 0.0, kTiny},
+                       toWorld({fs.ball_vx, fs.ball_vy}), Cov2{kTiny, 0.0, kTiny});
+    ball_.known = true;
+    ball_.pos = ball_filter_.pos();
+    ball_.vel = ball_filter_.vel();
+    ball_.pos_cov = ball_filter_.posCov();
+    ball_.cycles_since_seen = 0;
+    ball_.lost = false;
 }
 
 void WorldModel::onSee(const net::See& see) {
     see_time_ = see.time;
+    // The fullstate of this cycle is the truth: the see has nothing to add (use_fullstate).
+    if (fullstateThisCycle()) return;
     const SelfLocalizer loc(landmarks_, model_.server.quantize_step_l);
     std::optional<PoseEstimate> prior;
     if (self_.localized) {
@@ -256,6 +306,7 @@ void WorldModel::onSee(const net::See& see) {
             ball_filter_.reset(ball_filter_.pos(), c + Cov2{25.0, 0.0, 25.0}, ball_filter_.vel(),
                                Cov2{1.0, 0.0, 1.0});
             ball_.cycles_since_seen = std::max(ball_.cycles_since_seen, 10);
+            ball_.lost = true;
         }
     }
     ball_.known = ball_filter_.known();
@@ -293,6 +344,8 @@ void WorldModel::onHear(const net::Hear& hear) {
     const auto& r = *hear.referee;
     using K = net::RefereeMessage::Kind;
     if (r.kind == K::PlayMode && r.play_mode != net::PlayMode::Unknown) {
+        // Before kick-off the ball may be placed anywhere (a trainer, a new half): look again.
+        if (r.play_mode == net::PlayMode::BeforeKickOff && play_mode_ != r.play_mode) ball_.lost = true;
         play_mode_ = r.play_mode;
         if (play_mode_ == net::PlayMode::KickOffL || play_mode_ == net::PlayMode::KickOffR) {
             // Every kick-off starts with the ball at rest on the centre spot (Stadium::kickOff
@@ -300,6 +353,7 @@ void WorldModel::onHear(const net::Hear& hear) {
             ball_filter_.reset({0.0, 0.0}, Cov2{1e-4, 0.0, 1e-4}, {}, Cov2{1e-6, 0.0, 1e-6});
             ball_.cycles_since_seen = 0;
             ball_.known = true;
+            ball_.lost = false;
             ball_.pos = {};
             ball_.vel = {};
             ball_.pos_cov = ball_filter_.posCov();

@@ -43,6 +43,9 @@ struct BallBelief {
     Vec2 vel;                    ///< m/cycle, post-decay
     Cov2 pos_cov;                ///< m²
     int cycles_since_seen = 1000;
+    /// The belief is not to be trusted: a see should have shown the ball and did not, or
+    /// play was restarted from before_kick_off (the ball may have been placed anywhere).
+    bool lost = false;
 };
 
 /// Another player as last seen, in the own frame.
@@ -51,6 +54,10 @@ struct PlayerBelief {
     int unum = 0;                ///< 0 when the see did not say
     bool goalie = false;
     Vec2 pos;
+    Vec2 vel;                    ///< m/cycle, post-decay; zero unless vel_known
+    bool vel_known = false;      ///< from fullstate
+    std::optional<double> body_rad;  ///< absolute body direction (fullstate only)
+    int type = -1;               ///< heterogeneous type id, -1 when unknown
     int time_seen = 0;
 };
 
@@ -74,6 +81,10 @@ public:
     void onSenseBody(const net::SenseBody& sb);
     /// Vision of the current cycle (after its sense_body).
     void onSee(const net::See& see);
+    /// The server's ground truth of the current cycle (server::fullstate_l/r, after its
+    /// sense_body): replaces the belief about self, ball and the other players, as librcsc's
+    /// use_fullstate does. A see of the same cycle then leaves pose, ball and players alone.
+    void onFullstate(const net::Fullstate& fs);
     /// Referee play modes and goals.
     void onHear(const net::Hear& hear);
     /// What we sent this cycle (body + turn_neck), used by the next prediction; a Move sets
@@ -98,6 +109,12 @@ public:
     double playerDecay() const;
     /// true if a see arrived in the current cycle.
     bool seeThisCycle() const { return see_time_ == time_ && have_time_; }
+    /// true if a fullstate of the current cycle has set the belief.
+    bool fullstateThisCycle() const { return fullstate_time_ == time_ && have_time_; }
+    /// Cycles since the last see (0: a see arrived this cycle; large before the first one).
+    int cyclesSinceSee() const { return see_time_ < 0 ? 1000 : time_ - see_time_; }
+    /// The ball filter's velocity covariance ((m/cycle)², own frame).
+    Cov2 ballVelCov() const { return ball_filter_.velCov(); }
     /// Converts an own-frame point to the server's world frame.
     Vec2 toWorld(Vec2 own) const { return side_ == net::Side::Right ? -own : own; }
     /// Converts a world-frame angle to the own frame and back (both are the same operation).
@@ -126,6 +143,7 @@ private:
     int time_ = 0;
     bool have_time_ = false;
     int see_time_ = -1;
+    int fullstate_time_ = -1;
     SelfBelief self_;
     BallBelief ball_;
     BallFilter ball_filter_;

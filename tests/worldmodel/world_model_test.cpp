@@ -127,5 +127,100 @@ TEST(WorldModel, RefereeModesAndGoals) {
     EXPECT_EQ(wm.ourScore(), 1);
 }
 
+// use_fullstate: a fullstate of the current cycle is the belief, in the own frame. For the
+// right team the world frame is mirrored (x, y -> -x, -y; absolute angles + 180 degrees), the
+// neck stays relative to the body; a see of the same cycle changes nothing.
+TEST(WorldModel, FullstateReplacesTheBeliefInTheOwnFrame) {
+    for (const auto side : {net::Side::Left, net::Side::Right}) {
+        WorldModel wm;
+        net::InitReply init;
+        init.side = side;
+        init.unum = 2;
+        init.play_mode = net::PlayMode::PlayOn;
+        wm.onInit(init, "Us", false);
+        wm.onSenseBody(senseBody(5));
+        net::Fullstate fs;
+        fs.time = 5;
+        fs.view_width = net::ViewWidth::Narrow;
+        fs.ball_x = 10.5;
+        fs.ball_y = -3.25;
+        fs.ball_vx = 1.5;
+        fs.ball_vy = 0.5;
+        net::FullstatePlayer me;
+        me.side = side;
+        me.unum = 2;
+        me.x = -4.0;
+        me.y = 2.0;
+        me.vx = 0.2;
+        me.vy = -0.1;
+        me.body_deg = 30.0;
+        me.neck_deg = -45.0;
+        me.stamina = 7000.0;
+        me.effort = 0.9;
+        net::FullstatePlayer other = me;
+        other.side = side == net::Side::Left ? net::Side::Right : net::Side::Left;
+        other.type = 3;
+        other.body_deg = -170.0;
+        fs.players = {me, other};
+        wm.onFullstate(fs);
+        const double m = side == net::Side::Right ? -1.0 : 1.0;
+        const double turn = side == net::Side::Right ? 180.0 : 0.0;
+        EXPECT_TRUE(wm.fullstateThisCycle());
+        EXPECT_TRUE(wm.self().localized);
+        EXPECT_NEAR(wm.self().pos.x, m * -4.0, 1e-12);
+        EXPECT_NEAR(wm.self().pos.y, m * 2.0, 1e-12);
+        EXPECT_NEAR(wm.self().vel.x, m * 0.2, 1e-12);
+        EXPECT_NEAR(wm.self().vel.y, m * -0.1, 1e-12);
+        EXPECT_NEAR(radToDeg(normalizeRad(wm.self().body_rad - degToRad(30.0 + turn))), 0.0, 1e-9);
+        EXPECT_NEAR(radToDeg(wm.self().neck_rad), -45.0, 1e-9);
+        EXPECT_EQ(wm.self().stamina, 7000.0);
+        EXPECT_EQ(wm.self().effort, 0.9);
+        EXPECT_EQ(wm.self().view_width, net::ViewWidth::Narrow);
+        ASSERT_TRUE(wm.ball().known);
+        EXPECT_FALSE(wm.ball().lost);
+        EXPECT_EQ(wm.ball().cycles_since_seen, 0);
+        EXPECT_NEAR(wm.ball().pos.x, m * 10.5, 1e-12);
+        EXPECT_NEAR(wm.ball().pos.y, m * -3.25, 1e-12);
+        EXPECT_NEAR(wm.ball().vel.x, m * 1.5, 1e-12);
+        EXPECT_NEAR(wm.ball().vel.y, m * 0.5, 1e-12);
+        ASSERT_EQ(wm.players().size(), 1u);
+        const auto& o = wm.players().front();
+        EXPECT_FALSE(o.teammate);
+        EXPECT_EQ(o.type, 3);
+        EXPECT_TRUE(o.vel_known);
+        ASSERT_TRUE(o.body_rad.has_value());
+        EXPECT_NEAR(radToDeg(normalizeRad(*o.body_rad - degToRad(-170.0 + turn))), 0.0, 1e-9);
+        // A see of the same cycle that disagrees wildly is not used.
+        const Vec2 before = wm.self().pos;
+        wm.onSee(rc2d::wm::test::synthSee({20, 20}, 0.0, 60.0));
+        EXPECT_EQ(wm.self().pos, before);
+        EXPECT_NEAR(wm.ball().pos.x, m * 10.5, 1e-12);
+        // Next cycle without a fullstate: the belief is predicted on from the truth.
+        wm.onSenseBody(senseBody(6));
+        EXPECT_FALSE(wm.fullstateThisCycle());
+        EXPECT_NEAR(wm.ball().pos.x, m * (10.5 + 1.5), 1e-9);  // pos += vel, then vel *= decay
+    }
+}
+
+// Play restarted from before_kick_off (a trainer or a new half may put the ball anywhere):
+// the ball belief is flagged lost until a see shows the ball again.
+TEST(WorldModel, BeforeKickOffMarksTheBallLostUntilSeen) {
+    WorldModel wm = localisedAt({0, 0}, 0.0);
+    net::See see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
+    net::SeenBall b;
+    b.obs.dist = 5.0;
+    b.obs.dir_deg = 10.0;
+    see.ball = b;
+    wm.onSee(see);
+    ASSERT_FALSE(wm.ball().lost);
+    net::Hear h;
+    h.sender = net::HearSender::Referee;
+    h.referee = net::parseRefereeMessage("before_kick_off");
+    wm.onHear(h);
+    EXPECT_TRUE(wm.ball().lost);
+    wm.onSenseBody(senseBody(1));
+    wm.onSee(see);
+    EXPECT_FALSE(wm.ball().lost);
+}
 
 }  // namespace
