@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "agent/player.h"
-#include "agent/team_play_adapter.h"
 
 #include <algorithm>
 #include <variant>
@@ -36,7 +35,7 @@ double msSince(Clock::time_point t) {
 Player::Player(PlayerOptions options, std::shared_ptr<spdlog::logger> log)
     : opt_(std::move(options)), log_(std::move(log)) {
     synch_active_ = opt_.synch;
-    team_ = std::make_unique<TeamPlay>(TeamPlayConfig::fromEnvironment());
+    team_ = std::make_unique<TeamPlay>(opt_.brain);
     if (!opt_.record_path.empty()) {
         record_.open(opt_.record_path);
         if (!record_) throw std::runtime_error("cannot write " + opt_.record_path);
@@ -169,6 +168,13 @@ void Player::handle(std::string_view raw) {
                 // Synch see comes right after sense_body: act as soon as the picture is in.
                 if (pending_ && !synch_active_ && m.time == wm_.time()) act();
             },
+            [&](net::Fullstate& m) {
+                if (!opt_.use_fullstate) return;
+                wm_.onFullstate(m);
+                // The server sends fullstate right after sense_body (Stadium::sendSenseBody),
+                // before the see: with the truth in, there is nothing left to wait for.
+                if (pending_ && !synch_active_ && wm_.fullstateThisCycle()) act();
+            },
             [&](net::Hear& m) {
                 wm_.onHear(m);
                 if (m.referee) log_->debug("referee: {}", m.referee->text);
@@ -194,7 +200,6 @@ void Player::handle(std::string_view raw) {
             },
             [&](net::ChangePlayerType& m) { wm_.onChangePlayerType(m); },
             [&](net::Score&) {},
-            [&](net::Fullstate&) {},
         },
         *parsed);
 }
@@ -202,8 +207,7 @@ void Player::handle(std::string_view raw) {
 void Player::act() {
     pending_ = false;
     if (!initialised_) return;
-    Decision d = decide(wm_, opt_.slot, opt_.view, memory_);
-    team_->refine(wm_, opt_.slot, d);
+    const Decision d = team_->decide(wm_, opt_.slot);
     std::string out = net::serializeCommands(d.commands);
     if (d.view) net::appendCommand(out, *d.view);
     if (!out.empty()) send(out);
@@ -217,8 +221,8 @@ void Player::act() {
         ++stats_.late_decisions;
         log_->warn("cycle {}: commands sent {:.0f} ms after sense_body", wm_.time(), ms);
     }
-    log_->trace("cycle {} {} pos ({:.2f},{:.2f}) body {:.0f} ball ({:.2f},{:.2f}) seen {} ago: {}",
-                wm_.time(), d.intent, wm_.self().pos.x, wm_.self().pos.y,
+    log_->trace("cycle {} {}/{} pos ({:.2f},{:.2f}) body {:.0f} ball ({:.2f},{:.2f}) seen {} ago: {}",
+                wm_.time(), d.intent, d.look, wm_.self().pos.x, wm_.self().pos.y,
                 geom::radToDeg(wm_.self().body_rad), wm_.ball().pos.x, wm_.ball().pos.y,
                 wm_.ball().cycles_since_seen, out);
 }

@@ -9,7 +9,7 @@
 
 #include <spdlog/logger.h>
 
-#include "agent/player_behavior.h"
+#include "agent/team_play_adapter.h"
 #include "net/protocol/messages.h"
 #include "worldmodel/world_model.h"
 
@@ -18,8 +18,6 @@ class UdpClient;
 }
 
 namespace rc2d::agent {
-
-class TeamPlay;  // agent/team_play_adapter.h: the team play (issue 6)
 
 /// How `rc2d play` was asked to run.
 struct PlayerOptions {
@@ -30,9 +28,12 @@ struct PlayerOptions {
     int slot = 0;                  ///< formation number; 0 = the uniform number the server gives
     bool synch = false;            ///< act on (think) only (also switched on by the server)
     double timeout_s = 5.0;        ///< a server silent this long ends the player
-    ViewPolicy view = ViewPolicy::Auto;
     std::string record_path;       ///< if set: every datagram in and out, for accuracy replays
     double see_wait_ms = 20.0;     ///< real-time mode: how long to wait for see after sense_body
+    /// Use (fullstate ...) as the belief when the server sends it (server::fullstate_l/r);
+    /// false keeps the vision path (--ignore-fullstate).
+    bool use_fullstate = true;
+    TeamPlayConfig brain;          ///< brain settings (--intercept, --model, --formation, ...)
 };
 
 /// What happened during a run (also written to the log at exit).
@@ -80,7 +81,6 @@ private:
     std::shared_ptr<spdlog::logger> log_;
     std::unique_ptr<net::UdpClient> udp_;
     wm::WorldModel wm_;
-    BehaviorMemory memory_;
     std::unique_ptr<TeamPlay> team_;
     PlayerStats stats_;
     std::ofstream record_;

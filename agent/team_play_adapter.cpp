@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -21,11 +20,6 @@ namespace rc2d::agent {
 using namespace rc2d::team;
 
 namespace {
-
-std::string env(const char* name) {
-    const char* v = std::getenv(name);
-    return v ? std::string(v) : std::string();
-}
 
 std::string defaultFormationPath() {
     const std::string rel = "config/formation.toml";
@@ -64,14 +58,11 @@ double quantile(std::vector<float> v, double q) {
 
 }  // namespace
 
-TeamPlayConfig TeamPlayConfig::fromEnvironment() {
-    TeamPlayConfig c;
-    c.formation_path = env("RC2D_FORMATION");
-    if (c.formation_path.empty()) c.formation_path = defaultFormationPath();
-    if (const auto i = env("RC2D_INTERCEPT"); !i.empty()) c.intercept = i;
-    c.stats_dir = env("RC2D_TEAM_STATS");
-    c.enabled = env("RC2D_TEAMPLAY") != "0";
-    return c;
+std::string TeamPlayConfig::interceptSpec() const {
+    if (model.empty()) return intercept;
+    auto spec = skills::parsePolicySpec(intercept);
+    spec.options["model"] = model;
+    return spec.str();
 }
 
 TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
@@ -96,13 +87,17 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
     v.ball.pos = wm.toWorld(b.pos);
     v.ball.vel = wm.toWorld(b.vel);
     v.ball.age = b.cycles_since_seen;
+    // A lost ball is no ball to chase: the brain then searches (and the look planner too).
+    if (b.lost) v.ball.known = false;
     for (const auto& p : wm.players()) {
         PlayerView pv;
         pv.unum = p.unum;
         pv.pos = wm.toWorld(p.pos);
         pv.goalie = p.goalie;
         pv.age = std::max(0, wm.time() - p.time_seen);
-        pv.type_index = autoAssignedType(wm, p.unum);
+        pv.type_index = p.type >= 0 ? p.type : autoAssignedType(wm, p.unum);
+        if (p.vel_known) pv.vel = wm.toWorld(p.vel);
+        if (p.body_rad) pv.body_rad = wm.toWorldRad(*p.body_rad);
         if (p.teammate) {
             if (p.unum == unum) continue;
             v.teammates.push_back(pv);
@@ -113,67 +108,64 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
     return v;
 }
 
-TeamPlay::TeamPlay(TeamPlayConfig cfg) : cfg_(std::move(cfg)) {
+TeamPlay::TeamPlay(TeamPlayConfig cfg) : cfg_(std::move(cfg)), look_(cfg_.view) {
+    if (cfg_.formation_path.empty()) cfg_.formation_path = defaultFormationPath();
     // Validate the formation and the intercept spec at start-up (exceptions allowed here).
     if (!cfg_.formation_path.empty()) {
         auto f = Formation::load(cfg_.formation_path);
         if (auto* err = std::get_if<std::string>(&f)) throw std::runtime_error(*err);
     }
-    (void)makePolicy(cfg_.intercept);
+    (void)makePolicy(cfg_.interceptSpec());
 }
 
 TeamPlay::~TeamPlay() { writeStats(); }
 
-void TeamPlay::refine(const wm::WorldModel& wm, int slot, Decision& d) {
-    if (!cfg_.enabled || !wm.self().localized) return;
+Decision TeamPlay::decide(const wm::WorldModel& wm, int slot) {
     const auto t0 = std::chrono::steady_clock::now();
-    const physics::Model& model = wm.model();
-    if (!brain_ || model_for_ != &model || types_for_ != model.types.size()) {
-        // The model gets its types during the handshake; rebuild the per-type tables then.
-        Formation f = Formation::defaultFormation();
-        if (!cfg_.formation_path.empty()) {
-            auto loaded = Formation::load(cfg_.formation_path);
-            if (auto* ok = std::get_if<Formation>(&loaded)) f = std::move(*ok);
-        }
-        brain_ = std::make_unique<TeamBrain>(model, std::move(f), makePolicy(cfg_.intercept));
-        model_for_ = &model;
-        types_for_ = model.types.size();
-    }
+    Decision d;
+    look_.observe(wm);
     unum_ = slot > 0 ? slot : wm.unum();
     side_ = wm.side() == net::Side::Left ? "l" : "r";
-    const TeamView view = makeTeamView(wm, unum_);
-    const TeamAction a = brain_->decide(view);
-    // Exactly one body command every cycle ((turn 0) when idle), so a missing or doubled
-    // command in the server's text log always means a late datagram.
-    d.commands.body = std::holds_alternative<physics::NoCommand>(a.body)
-                          ? physics::BodyCommand{physics::Turn{0.0}}
-                          : a.body;
-    d.intent = a.intent.data();  // intents are string literals (static storage)
-    ++intents_[std::string(a.intent)];
-
-    // Re-aim the neck for this body command: keep the ball in the view cone next cycle.
-    const auto& me = wm.self();
-    if (wm.ball().known && wm.ball().cycles_since_seen < 20) {
-        double body_next = me.body_rad;
-        if (const auto* t = std::get_if<physics::Turn>(&a.body)) {
-            const auto ti = static_cast<std::size_t>(std::max(0, me.type));
-            const double inertia =
-                ti < model.types.size() ? model.types[ti].inertia_moment : 5.0;
-            body_next += geom::degToRad(t->moment_deg) / (1.0 + inertia * me.vel.norm());
+    if (!wm.self().localized) {
+        // No see has fixed the pose yet: turn until flags are in view.
+        d.commands.body = physics::Turn{60.0};
+        d.intent = "localise";
+    } else {
+        const physics::Model& model = wm.model();
+        if (!brain_ || model_for_ != &model || types_for_ != model.types.size()) {
+            // The model gets its types during the handshake; rebuild the per-type tables then.
+            Formation f = Formation::defaultFormation();
+            if (!cfg_.formation_path.empty()) {
+                auto loaded = Formation::load(cfg_.formation_path);
+                if (auto* ok = std::get_if<Formation>(&loaded)) f = std::move(*ok);
+            }
+            brain_ = std::make_unique<TeamBrain>(model, std::move(f), makePolicy(cfg_.interceptSpec()));
+            model_for_ = &model;
+            types_for_ = model.types.size();
         }
-        const Vec2 ball_next = wm.ball().pos + wm.ball().vel;
-        const Vec2 rel = ball_next - (me.pos + me.vel);
-        double want = geom::radToDeg(geom::normalizeRad(rel.angleRad() - body_next));
-        want = std::clamp(want, -90.0, 90.0);
-        const double moment = want - geom::radToDeg(me.neck_rad);
-        if (std::abs(moment) >= 1.0) {
-            d.commands.turn_neck_deg = std::clamp(moment, -180.0, 180.0);
-        } else {
-            d.commands.turn_neck_deg.reset();
+        const TeamView view = makeTeamView(wm, unum_);
+        const TeamAction a = brain_->decide(view);
+        physics::BodyCommand body = a.body;
+        d.intent = a.intent.data();  // intents are string literals (static storage)
+        if (a.intent == "search_ball") {
+            // The brain turns to look for the ball; the neck is faster where it reaches.
+            const auto turn = look_.searchTurn(wm);
+            body = turn ? physics::BodyCommand{*turn} : physics::BodyCommand{physics::NoCommand{}};
         }
+        // Exactly one body command every cycle ((turn 0) when idle), so a missing or doubled
+        // command in the server's text log always means a late datagram.
+        d.commands.body = std::holds_alternative<physics::NoCommand>(body)
+                              ? physics::BodyCommand{physics::Turn{0.0}}
+                              : body;
     }
+    ++intents_[std::string(d.intent)];
+    const LookCommand look = look_.plan(wm, d.commands.body);
+    d.commands.turn_neck_deg = look.turn_neck_deg;
+    if (look.view) d.view = net::ChangeView{*look.view, std::nullopt};
+    d.look = look.what;
     const auto dt = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0);
     times_ms_.push_back(dt.count());
+    return d;
 }
 
 void TeamPlay::writeStats() const {
@@ -186,7 +178,7 @@ void TeamPlay::writeStats() const {
     j["decision_ms_p99"] = quantile(times_ms_, 0.99);
     j["decision_ms_max"] = *std::max_element(times_ms_.begin(), times_ms_.end());
     j["intents"] = intents_;
-    j["intercept"] = cfg_.intercept;
+    j["intercept"] = cfg_.interceptSpec();
     std::error_code ec;
     std::filesystem::create_directories(cfg_.stats_dir, ec);
     std::ofstream out(cfg_.stats_dir + "/team_" + side_ + "_" + std::to_string(unum_) + ".json");

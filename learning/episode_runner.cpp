@@ -14,12 +14,7 @@ namespace rc2d::learn {
 namespace ph = rc2d::physics;
 
 bool allowedInActionSet(const ph::BodyCommand& cmd, skills::ActionSet set) {
-    if (std::holds_alternative<ph::NoCommand>(cmd) || std::holds_alternative<ph::Turn>(cmd))
-        return true;
-    if (const auto* d = std::get_if<ph::Dash>(&cmd))
-        return set == skills::ActionSet::Modern || d->dir_deg == 0.0;
-    if (std::holds_alternative<ph::BipedalDash>(cmd)) return set == skills::ActionSet::Modern;
-    return false;  // kick, tackle, catch, move: not part of an intercept
+    return skills::allowedInActionSet(cmd, set);
 }
 
 EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situation,
@@ -43,22 +38,22 @@ EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situat
             trace.result.success = false;
             return trace;
         }
-        skills::InterceptContext ctx{&plan_model, players[0], ball, options.action_set};
+        // The same call the player's team brain makes (skills::decideIntercept).
+        bool violation = false;
         skills::InterceptDecision d;
         if (options.time_decisions) {
             const auto t0 = std::chrono::steady_clock::now();
-            d = policy.decide(ctx);
+            d = skills::decideIntercept(policy, plan_model, players[0], ball, options.action_set,
+                                        &violation);
             const auto t1 = std::chrono::steady_clock::now();
             trace.decision_us.push_back(
                 std::chrono::duration<double, std::micro>(t1 - t0).count());
         } else {
-            d = policy.decide(ctx);
+            d = skills::decideIntercept(policy, plan_model, players[0], ball, options.action_set,
+                                        &violation);
         }
         if (k == 0 && d.predicted_cycles) trace.first_prediction = *d.predicted_cycles;
-        if (!allowedInActionSet(d.command, options.action_set)) {
-            ++trace.action_violations;
-            d.command = ph::NoCommand{};
-        }
+        if (violation) ++trace.action_violations;
         commands[0].body = d.command;
         ph::step(env_model, ball, std::span<ph::PlayerState>(players),
                  std::span<const ph::PlayerCommands>(commands), rng);

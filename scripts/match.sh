@@ -85,10 +85,10 @@ kill -0 "$spid" 2>/dev/null || { echo "match.sh: the server did not start (see $
 start_team() {  # script name side
   # setsid: each team in its own process group, so exactly its processes can be stopped.
   local extra=()
-  # rc2d's own start script also writes one log file per player.
-  [[ "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" == "$here/start_team.sh" ]] && extra=(-l "$out/$3")
-  RC2D_TEAM_STATS="$out/stats" \
-    setsid "$1" -h 127.0.0.1 -p "$port" -t "$2" "${extra[@]}" > "$out/$3.log" 2>&1 &
+  # rc2d's own start script also writes one log file per player and the decision statistics.
+  [[ "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" == "$here/start_team.sh" ]] &&
+    extra=(-l "$out/$3" -- --team-stats "$out/stats")
+  setsid "$1" -h 127.0.0.1 -p "$port" -t "$2" "${extra[@]}" > "$out/$3.log" 2>&1 &
   pids+=($!)
 }
 mkdir -p "$out/left" "$out/right"

@@ -39,7 +39,8 @@ for VIEW in $VIEWS; do
     server::text_log_dir="$D" server::keepaway_log_dir="$D" > "$D/server.log" 2>&1 &
   SERVER_PID=$!
   sleep 1
-  RC2D_RECORD_DIR="$D" "$HERE/scripts/start_team.sh" -p "$PORT" -t rc2dA -l "$D" -- --view "$VIEW" &
+  # --ignore-fullstate: the fullstate is the ground truth here, the belief must come from vision.
+  "$HERE/scripts/start_team.sh" -p "$PORT" -t rc2dA -l "$D" -r "$D" -- --view "$VIEW" --ignore-fullstate &
   A=$!
   sleep 1.5
   "$HERE/scripts/start_team.sh" -p "$PORT" -t rc2dB -l "$D" &

@@ -2,28 +2,32 @@
 # SPDX-License-Identifier: MIT
 # Starts a team of 11 rc2d players against a running rcssserver: number 1 connects as the
 # goalie, then 2..11 in order (the server gives uniform numbers in connection order).
-# Usage: scripts/start_team.sh [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-- extra rc2d play flags]
+# Usage: scripts/start_team.sh [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-r RECDIR]
+#                              [-- extra rc2d play flags, e.g. --intercept mb --team-stats DIR]
 # Runs build/bin/rc2d or $RC2D_BIN. Waits for all players; Ctrl-C stops them (each sends bye).
-# RC2D_RECORD_DIR=DIR makes every player record its datagrams to DIR/TEAM-N.rec.
+# -r RECDIR makes every player record its datagrams to RECDIR/TEAM-N.rec (rc2d play --record).
 set -euo pipefail
 HOST=127.0.0.1
 PORT=6000
 TEAM=rc2d
 LOGDIR=
+RECDIR=
 while [ $# -gt 0 ]; do
   case "$1" in
     -h) HOST=$2; shift 2 ;;
     -p) PORT=$2; shift 2 ;;
     -t) TEAM=$2; shift 2 ;;
     -l) LOGDIR=$2; shift 2 ;;
+    -r) RECDIR=$2; shift 2 ;;
     --) shift; break ;;
-    *) echo "usage: $0 [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-- rc2d play flags]" >&2; exit 2 ;;
+    *) echo "usage: $0 [-h HOST] [-p PORT] [-t TEAM] [-l LOGDIR] [-r RECDIR] [-- rc2d play flags]" >&2; exit 2 ;;
   esac
 done
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 BIN=${RC2D_BIN:-$HERE/build/bin/rc2d}
 if [ ! -x "$BIN" ]; then echo "no rc2d binary at $BIN (build first or set RC2D_BIN)" >&2; exit 2; fi
 [ -n "$LOGDIR" ] && mkdir -p "$LOGDIR"
+[ -n "$RECDIR" ] && mkdir -p "$RECDIR"
 
 PIDS=()
 stop() { for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; }
@@ -33,7 +37,7 @@ for n in $(seq 1 11); do
   FLAGS=(-h "$HOST" -p "$PORT" -t "$TEAM" -n "$n")
   [ "$n" -eq 1 ] && FLAGS+=(-g)
   [ -n "$LOGDIR" ] && FLAGS+=(--log-file "$LOGDIR/$TEAM-$n.log")
-  [ -n "${RC2D_RECORD_DIR:-}" ] && FLAGS+=(--record "$RC2D_RECORD_DIR/$TEAM-$n.rec")
+  [ -n "$RECDIR" ] && FLAGS+=(--record "$RECDIR/$TEAM-$n.rec")
   "$BIN" play "${FLAGS[@]}" "$@" &
   PIDS+=($!)
   sleep 0.1  # keep the connection order, so uniform number = formation number

@@ -179,6 +179,9 @@ ReachSummary computeRace(const TeamView& v, const ReachModel& reach, int exclude
         r.self_is_fastest_mate =
             !r.best_mate || *r.self < *r.best_mate ||
             (*r.self == *r.best_mate && v.self.unum < r.best_mate_unum);
+    } else if (!r.best_mate && exclude_self_until < 0) {
+        // Beyond the horizon for everyone: somebody has to go, and nobody is closer.
+        r.self_is_fastest_mate = true;
     }
     return r;
 }
@@ -216,28 +219,25 @@ TeamAction faceBall(const Cycle& c) {
 TeamAction intercept(const Cycle& c) {
     const auto& v = c.v;
     if (c.intercept) {
-        skills::InterceptContext ctx;
-        ctx.model = &c.model;
-        ctx.self.pos = v.self.pos;
-        ctx.self.vel = v.self.vel;
-        ctx.self.body_rad = v.self.body_rad;
-        ctx.self.pending_body_rad = v.self.body_rad;
-        ctx.self.neck_rad = v.self.neck_rad;
-        ctx.self.pending_neck_rad = v.self.neck_rad;
-        ctx.self.stamina = v.self.stamina;
-        ctx.self.effort = v.self.effort;
-        ctx.self.type_index = v.self.type_index;
-        ctx.self.goalie = v.self.goalie;
-        ctx.ball.pos = v.ball.pos;
-        ctx.ball.vel = v.ball.vel;
-        ctx.action_set = c.options.intercept_actions;
-        const auto d = c.intercept->decide(ctx);
-        const auto& cmd = d.command;
-        if (std::holds_alternative<physics::Dash>(cmd) ||
-            std::holds_alternative<physics::Turn>(cmd) ||
-            std::holds_alternative<physics::BipedalDash>(cmd)) {
-            return {cmd, "intercept"};
-        }
+        // The post-step state as rc2d eval's episodes hold it (learn::playerStateOf), and the
+        // same call (skills::decideIntercept): with an exact view the command is eval's.
+        physics::PlayerState self;
+        self.pos = v.self.pos;
+        self.vel = v.self.vel;
+        self.body_rad = self.pending_body_rad = v.self.body_rad;
+        self.neck_rad = self.pending_neck_rad = v.self.neck_rad;
+        self.stamina = v.self.stamina;
+        self.effort = v.self.effort;
+        self.type_index = v.self.type_index;
+        self.goalie = v.self.goalie;
+        self.capacity = c.model.server.stamina_capacity;
+        physics::BallState ball;
+        ball.pos = v.ball.pos;
+        ball.vel = v.ball.vel;
+        const auto d = skills::decideIntercept(*c.intercept, c.model, self, ball,
+                                               c.options.intercept_actions);
+        // No command is a decision too (the ball comes to us): waiting, as in the episode.
+        return {d.command, "intercept"};
     }
     // The cheap model's interception point, or the ball itself when out of reach.
     const BallPath path{v.ball.pos, v.ball.vel};

@@ -48,6 +48,17 @@ AccuracyReplay replayAccuracy(std::istream& in) {
     std::optional<net::Fullstate> truth;
     bool pending_sample = false;
     physics::PlayerCommands cycle_cmds;
+    // Trainer episodes: a before_kick_off (placement) followed by play_on.
+    bool saw_placement = false;
+    bool in_episode = false;
+    bool need_start_truth = false;
+    int ball_sees = 0;
+    bool ball_seen_this_cycle = false;
+    EpisodeLook ep;
+    auto endEpisode = [&] {
+        if (in_episode) result.episodes.push_back(ep);
+        in_episode = false;
+    };
 
     auto takeSample = [&] {
         pending_sample = false;
@@ -79,6 +90,17 @@ AccuracyReplay replayAccuracy(std::istream& in) {
             s.ball_vel_err = (wm.ball().vel - bvel).norm();
         }
         result.samples.push_back(s);
+        if (in_episode && truth->time >= ep.start_time) {
+            if (need_start_truth) {
+                need_start_truth = false;
+                const Vec2 rel = bpos - tpos;
+                ep.ball_dist = rel.norm();
+                ep.ball_dir_deg = geom::radToDeg(geom::normalizeRad(rel.angleRad() - tbody));
+            }
+            ++ep.cycles;
+            if (ball_seen_this_cycle && ball_sees >= 1 && ball_sees <= 5)
+                ep.vel_err_after_sees[static_cast<std::size_t>(ball_sees - 1)] = s.ball_vel_err;
+        }
     };
 
     std::string line;
@@ -156,8 +178,28 @@ AccuracyReplay replayAccuracy(std::istream& in) {
                     if (pending_sample) takeSample();
                     wm.onSenseBody(m);
                     pending_sample = true;
+                    ball_seen_this_cycle = false;
+                    const net::PlayMode pm = wm.playMode();
+                    if (pm == net::PlayMode::BeforeKickOff) {
+                        endEpisode();
+                        saw_placement = true;
+                    } else if (pm == net::PlayMode::PlayOn && saw_placement) {
+                        saw_placement = false;
+                        in_episode = true;
+                        need_start_truth = true;
+                        ball_sees = 0;
+                        ep = EpisodeLook{};
+                        ep.start_time = m.time;
+                    } else if (pm != net::PlayMode::PlayOn) {
+                        endEpisode();
+                    }
                 } else if constexpr (std::is_same_v<T, net::See>) {
                     wm.onSee(m);
+                    if (in_episode && m.ball && m.time >= ep.start_time) {
+                        ++ball_sees;
+                        ball_seen_this_cycle = true;
+                        if (ep.first_seen < 0) ep.first_seen = m.time - ep.start_time;
+                    }
                 } else if constexpr (std::is_same_v<T, net::Hear>) {
                     wm.onHear(m);
                 } else if constexpr (std::is_same_v<T, net::Fullstate>) {
@@ -167,6 +209,8 @@ AccuracyReplay replayAccuracy(std::istream& in) {
             },
             *msg);
     }
+    if (pending_sample) takeSample();
+    endEpisode();
     return result;
 }
 

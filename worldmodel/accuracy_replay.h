@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <istream>
 #include <string>
 #include <vector>
@@ -24,6 +25,20 @@ struct AccuracySample {
     double ball_vel_err = 0.0;      ///< m/cycle
 };
 
+/// One intercept episode of a trainer session (the shared intercept_bench rig or
+/// `rc2d server-bench`): it starts at the first play_on cycle after a before_kick_off (the
+/// trainer placed ball and player) and ends when play_on ends or a new placement begins.
+struct EpisodeLook {
+    int start_time = 0;            ///< first play_on cycle (the player's first decision)
+    double ball_dir_deg = 0.0;     ///< true ball direction relative to the body at the start
+    double ball_dist = 0.0;        ///< true distance at the start (m)
+    int first_seen = -1;           ///< cycles from the start to the first see showing the ball
+    /// Ball velocity error (m/cycle) at the decision after the k-th see showing the ball
+    /// (index k-1, k = 1..5); negative where the episode ended before.
+    std::array<double, 5> vel_err_after_sees{-1, -1, -1, -1, -1};
+    int cycles = 0;                ///< decisions in the episode
+};
+
 /// Replays a recording written by `rc2d play --record` (lines "R <datagram>" received and
 /// "S <datagram>" sent) through a WorldModel exactly as the player fed it, and compares the
 /// belief at each decision point with the (fullstate ...) of the same cycle. Cycles before
@@ -35,6 +50,7 @@ struct AccuracyReplay {
     int bad_lines = 0;
     std::string first_bad;  ///< the first line that did not parse, with the parser's message
     int fullstates = 0;
+    std::vector<EpisodeLook> episodes;  ///< trainer episodes (empty for a match recording)
 };
 AccuracyReplay replayAccuracy(std::istream& recording);
 

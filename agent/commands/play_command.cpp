@@ -21,6 +21,7 @@ struct PlayArgs {
     std::string log_level = "info";
     std::string log_file;
     std::string view = "auto";
+    bool ignore_fullstate = false;
 };
 
 std::shared_ptr<spdlog::logger> playerLogger(const PlayArgs& a) {
@@ -75,6 +76,19 @@ std::function<int()> setupPlay(CLI::App& app) {
     app.add_option("--log-file", args->log_file, "write the log to this file (stderr: warnings only)");
     app.add_option("--record", args->opt.record_path,
                    "write every datagram received (R) and sent (S) to this file");
+    app.add_flag("--ignore-fullstate", args->ignore_fullstate,
+                 "keep the vision-only belief even when the server sends (fullstate ...)");
+    app.add_option("--intercept", args->opt.brain.intercept,
+                   "intercept policy spec name[:k=v,...] (mb, omni, learnt, auto, ...)")
+        ->capture_default_str();
+    app.add_option("--model", args->opt.brain.model,
+                   "value-function file for --intercept learnt or auto (default: the shipped model)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--formation", args->opt.brain.formation_path,
+                   "formation TOML (default: config/formation.toml, else the built-in 4-3-3)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--team-stats", args->opt.brain.stats_dir,
+                   "write team_<side>_<unum>.json (decision times, intents) into this directory at exit");
     return [args] {
         using rc2d::agent::ViewPolicy;
         static const std::map<std::string, ViewPolicy> kViews{{"auto", ViewPolicy::Auto},
@@ -82,7 +96,8 @@ std::function<int()> setupPlay(CLI::App& app) {
                                                                {"normal", ViewPolicy::Normal},
                                                                {"wide", ViewPolicy::Wide}};
         args->opt.port = static_cast<std::uint16_t>(args->port);
-        args->opt.view = kViews.at(args->view);
+        args->opt.brain.view = kViews.at(args->view);
+        args->opt.use_fullstate = !args->ignore_fullstate;
         try {
             auto log = playerLogger(*args);
             rc2d::agent::Player player(args->opt, log);

@@ -28,6 +28,12 @@ struct Args {
 
 using rc2d::agent::fail;
 
+double meanOf(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
 /// Nearest-rank percentile of an unsorted sample (p in [0, 1]).
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
@@ -60,6 +66,7 @@ std::function<int()> setup(CLI::App& app) {
     return [a] {
         using rc2d::wm::AccuracySample;
         std::map<std::string, std::vector<AccuracySample>> by_view;
+        std::vector<rc2d::wm::EpisodeLook> episodes;
         int bad = 0;
         std::ofstream csv;
         if (!a->csv.empty()) {
@@ -93,6 +100,7 @@ std::function<int()> setup(CLI::App& app) {
                 rc2d::agent::warn("wm-accuracy", f + ": skipped " + std::to_string(r.bad_lines) +
                                                      " lines that do not parse; the first: " + r.first_bad.substr(0, 200));
             for (const auto& s : r.samples) by_view[viewName(s.view)].push_back(s);
+            episodes.insert(episodes.end(), r.episodes.begin(), r.episodes.end());
         }
         nlohmann::json out = nlohmann::json::object();
         for (const auto& [view, samples] : by_view) {
@@ -115,15 +123,60 @@ std::function<int()> setup(CLI::App& app) {
                          {"self_vel_mpc", stat(vel)},     {"ball_pos_m", stat(bpos)},
                          {"ball_vel_mpc", stat(bvel)},    {"ball_pos_seen_now_m", stat(bpos_seen)}};
         }
+        // Trainer episodes (intercept benchmark sessions): how soon the ball is found and how
+        // fast its velocity settles.
+        nlohmann::json eps = nlohmann::json::object();
+        if (!episodes.empty()) {
+            std::vector<double> all, ahead, behind;
+            int never = 0;
+            std::array<std::vector<double>, 5> vel;
+            for (const auto& e : episodes) {
+                if (e.first_seen < 0) {
+                    ++never;
+                } else {
+                    all.push_back(e.first_seen);
+                    (std::abs(e.ball_dir_deg) > 90.0 ? behind : ahead).push_back(e.first_seen);
+                }
+                for (std::size_t k = 0; k < 5; ++k)
+                    if (e.vel_err_after_sees[k] >= 0.0) vel[k].push_back(e.vel_err_after_sees[k]);
+            }
+            auto stat = [](const std::vector<double>& v) {
+                return nlohmann::json{{"n", v.size()}, {"mean", meanOf(v)},
+                                      {"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}};
+            };
+            eps["episodes"] = episodes.size();
+            eps["never_seen"] = never;
+            eps["first_seen_cycles"] = {{"all", stat(all)}, {"ball_ahead", stat(ahead)},
+                                        {"ball_behind", stat(behind)}};
+            for (std::size_t k = 0; k < 5; ++k)
+                eps["ball_vel_err_after_sees"][std::to_string(k + 1)] = stat(vel[k]);
+            out["episodes"] = eps;
+        }
         if (a->json) {
             std::cout << out.dump(2) << "\n";
         } else {
             fmt::print("{:<8} {:<20} {:>7} {:>9} {:>9}\n", "view", "quantity", "n", "median", "p95");
-            for (const auto& [view, q] : out.items())
+            for (const auto& [view, q] : out.items()) {
+                if (view == "episodes") continue;
                 for (const auto& [name, s] : q.items())
                     fmt::print("{:<8} {:<20} {:>7} {:>9.4f} {:>9.4f}\n", view, name,
                                s["n"].get<std::size_t>(), s["median"].get<double>(),
                                s["p95"].get<double>());
+            }
+            if (!eps.empty()) {
+                fmt::print("\nintercept episodes: {} (ball never seen in {})\n",
+                           eps["episodes"].get<std::size_t>(), eps["never_seen"].get<int>());
+                fmt::print("{:<28} {:>6} {:>8} {:>8} {:>8}\n", "quantity", "n", "mean", "median", "p95");
+                auto row = [](const std::string& name, const nlohmann::json& s) {
+                    fmt::print("{:<28} {:>6} {:>8.3f} {:>8.3f} {:>8.3f}\n", name,
+                               s["n"].get<std::size_t>(), s["mean"].get<double>(),
+                               s["median"].get<double>(), s["p95"].get<double>());
+                };
+                for (const char* k : {"all", "ball_ahead", "ball_behind"})
+                    row(std::string("first seen (cycles), ") + k, eps["first_seen_cycles"][k]);
+                for (const char* k : {"1", "2", "3", "4", "5"})
+                    row(std::string("ball vel err after ") + k + " sees", eps["ball_vel_err_after_sees"][k]);
+            }
         }
         if (bad > 0) rc2d::agent::warn("wm-accuracy", std::to_string(bad) + " lines did not parse (skipped)");
         if (csv.is_open() && !csv.flush()) return fail("wm-accuracy", "cannot write " + a->csv, 1);

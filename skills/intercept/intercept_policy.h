@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
@@ -46,5 +47,34 @@ public:
     /// This cycle's body command.
     virtual InterceptDecision decide(const InterceptContext& ctx) = 0;
 };
+
+/// Whether `cmd` is a legal intercept command under the action set: no command, a turn or a
+/// forward dash; under Modern also a dash with a direction and a bipedal dash. Kicks, tackles,
+/// catches and moves never are.
+inline bool allowedInActionSet(const physics::BodyCommand& cmd, ActionSet set) {
+    if (std::holds_alternative<physics::NoCommand>(cmd) || std::holds_alternative<physics::Turn>(cmd))
+        return true;
+    if (const auto* d = std::get_if<physics::Dash>(&cmd))
+        return set == ActionSet::Modern || d->dir_deg == 0.0;
+    if (std::holds_alternative<physics::BipedalDash>(cmd)) return set == ActionSet::Modern;
+    return false;
+}
+
+/// One cycle of an intercept, the single call through which the evaluation harness
+/// (learn::runEpisode, i.e. `rc2d eval`) and the player (the team brain's chase) ask a policy:
+/// its decision for the post-step state (self, ball), planned with `model`. A command outside
+/// the action set becomes NoCommand and sets *violation. With an exact belief the player
+/// therefore sends what the evaluation simulates from the same state.
+inline InterceptDecision decideIntercept(InterceptPolicy& policy, const physics::Model& model,
+                                         const physics::PlayerState& self,
+                                         const physics::BallState& ball, ActionSet set,
+                                         bool* violation = nullptr) {
+    const InterceptContext ctx{&model, self, ball, set};
+    InterceptDecision d = policy.decide(ctx);
+    const bool bad = !allowedInActionSet(d.command, set);
+    if (violation) *violation = bad;
+    if (bad) d.command = physics::NoCommand{};
+    return d;
+}
 
 }  // namespace rc2d::skills

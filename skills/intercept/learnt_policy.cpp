@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -180,7 +179,6 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
 }
 
 std::string defaultLearntModelPath() {
-    if (const char* env = std::getenv("RC2D_LEARNT_MODEL"); env && *env) return env;
     const std::string rel = "models/learnt_intercept.rc2dv";
     if (std::filesystem::exists(rel)) return rel;
     // The source tree from the build, not from __FILE__: ccache's base_dir makes __FILE__ relative.

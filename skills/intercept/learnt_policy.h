@@ -80,8 +80,9 @@ std::string learntMetadata(const LearntActionConfig& cfg, const std::string& not
 /// Parses learntMetadata's text.
 valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text);
 
-/// The shipped model (models/learnt_intercept.rc2dv): $RC2D_LEARNT_MODEL if set, else the
-/// file below the current directory if it exists, else the one in the source tree.
+/// The shipped model (models/learnt_intercept.rc2dv): the file below the current directory if
+/// it exists, else the one in the source tree (another model: the policy's model=FILE option,
+/// i.e. `--model` of rc2d eval and rc2d play).
 std::string defaultLearntModelPath();
 
 /// The factory's maker of `learnt[:model=FILE]`; throws std::invalid_argument when the model

@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: MIT
+#include "agent/perception.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+
+#include "sim/physics/control.h"
+#include "sim/physics/step.h"
+
+namespace rc2d::agent {
+
+namespace {
+
+using geom::degToRad;
+using geom::normalizeRad;
+using geom::radToDeg;
+using geom::Vec2;
+using net::ViewWidth;
+
+constexpr std::array<ViewWidth, 3> kWidths{ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide};
+constexpr double kSectorDeg = 360.0 / LookPlanner::kSectors;
+constexpr double kMaxNeckDeg = 90.0;   // maxneckang / -minneckang
+// A ball not seen for this long is searched for even if nothing says it has gone.
+constexpr int kMaxUnseenCycles = 12;
+// A direction looked at this many cycles ago is as worth a look as one never seen: at 10 m a
+// 3 m/cycle ball crosses a 60 degree cone in about 4 cycles.
+constexpr double kStaleCycles = 6.0;
+
+int sectorOf(double own_rad) {
+    double deg = radToDeg(normalizeRad(own_rad)) + 180.0;  // [0, 360]
+    int s = static_cast<int>(std::floor(deg / kSectorDeg));
+    return std::clamp(s, 0, LookPlanner::kSectors - 1);
+}
+
+double sectorCentreRad(int s) { return degToRad((s + 0.5) * kSectorDeg - 180.0); }
+
+/// Noise-free position of the ball k cycles ahead (MPObject::_inc without a kick).
+Vec2 ballAhead(const wm::WorldModel& wm, int k) {
+    const double d = wm.serverParams().ball_decay;
+    const double f = std::abs(1.0 - d) < 1e-12 ? k : (1.0 - std::pow(d, k)) / (1.0 - d);
+    return wm.ball().pos + wm.ball().vel * f;
+}
+
+}  // namespace
+
+double ViewRules::halfAngleDeg(ViewWidth w) {
+    switch (w) {
+        case ViewWidth::Narrow: return 30.0;
+        case ViewWidth::Normal: return 60.0;
+        case ViewWidth::Wide: return 90.0;
+    }
+    return 60.0;
+}
+
+int ViewRules::interval(ViewWidth w) {
+    switch (w) {
+        case ViewWidth::Narrow: return 1;
+        case ViewWidth::Normal: return 2;
+        case ViewWidth::Wide: return 3;
+    }
+    return 2;
+}
+
+int ViewRules::nextSee(ViewWidth w, int now, int last_see) {
+    // VisualSenderPlayerV1::sendVisual: the counter counts cycles since the last see and is
+    // compared with the interval of the width in force when the see is due.
+    return std::max(now + 1, last_see + interval(w));
+}
+
+void LookPlanner::observe(const wm::WorldModel& wm) {
+    const int now = wm.time();
+    if (wm.seeThisCycle() && observed_see_ != now && wm.self().localized) {
+        observed_see_ = now;
+        const double head = wm.self().headRad();
+        const double half = degToRad(ViewRules::halfAngleDeg(wm.self().view_width));
+        for (int s = 0; s < kSectors; ++s) {
+            // A sector counts as seen when its centre was inside the cone.
+            if (std::abs(normalizeRad(sectorCentreRad(s) - head)) < half) seen_at_[static_cast<std::size_t>(s)] = now;
+        }
+    }
+    if (ballLost(wm)) {
+        if (lost_since_ < 0) lost_since_ = now;
+    } else {
+        lost_since_ = -1;
+    }
+}
+
+bool LookPlanner::ballLost(const wm::WorldModel& wm) const {
+    const auto& b = wm.ball();
+    if (!b.known || b.lost) return true;
+    if (wm.fullstateThisCycle()) return false;
+    return b.cycles_since_seen > kMaxUnseenCycles;
+}
+
+double LookPlanner::sectorWeight(int sector, int now) const {
+    const int seen = seen_at_[static_cast<std::size_t>(sector)];
+    if (lost_since_ < 0 || seen < lost_since_) return 1.0;  // not looked at since the loss
+    return std::min(1.0, (now - seen) / kStaleCycles);
+}
+
+double LookPlanner::coneWeight(double head_rad, double half_deg, int now) const {
+    double w = 0.0;
+    const double half = degToRad(half_deg);
+    for (int s = 0; s < kSectors; ++s)
+        if (std::abs(normalizeRad(sectorCentreRad(s) - head_rad)) < half) w += sectorWeight(s, now);
+    return w;
+}
+
+bool LookPlanner::allowed(ViewWidth w) const {
+    return policy_ == ViewPolicy::Auto || w == fixedWidth();
+}
+
+ViewWidth LookPlanner::fixedWidth() const {
+    switch (policy_) {
+        case ViewPolicy::Narrow: return ViewWidth::Narrow;
+        case ViewPolicy::Wide: return ViewWidth::Wide;
+        default: return ViewWidth::Normal;
+    }
+}
+
+LookPlanner::Pose LookPlanner::nextPose(const wm::WorldModel& wm,
+                                         const physics::BodyCommand& body) const {
+    const auto& me = wm.self();
+    physics::PlayerState p;
+    p.pos = me.pos;
+    p.vel = me.vel;
+    p.body_rad = p.pending_body_rad = me.body_rad;
+    p.neck_rad = p.pending_neck_rad = me.neck_rad;
+    p.stamina = me.stamina;
+    p.effort = me.effort;
+    p.type_index = std::clamp(me.type, 0, static_cast<int>(wm.model().types.size()) - 1);
+    physics::PlayerCommands cmd;
+    // Only the body's own motion matters here: no kick (the ball is not part of this step).
+    if (!std::holds_alternative<physics::Kick>(body) && !std::holds_alternative<physics::Tackle>(body) &&
+        !std::holds_alternative<physics::Catch>(body) && !std::holds_alternative<physics::Move>(body))
+        cmd.body = body;
+    if (const auto* mv = std::get_if<physics::Move>(&body)) {
+        p.pos = {mv->x, mv->y};
+        p.vel = {};
+    }
+    physics::BallState ball;
+    ball.pos = p.pos + Vec2{1000.0, 0.0};  // far away: no collision, no kick
+    const physics::Model nf = wm.model().noiseFree();
+    physics::Rng rng(1);
+    const auto mode = wm.playMode() == net::PlayMode::BeforeKickOff ? physics::StepMode::BeforeKickOff
+                                                                     : physics::StepMode::PlayOn;
+    physics::step(nf, ball, std::span<physics::PlayerState>(&p, 1),
+                  std::span<const physics::PlayerCommands>(&cmd, 1), rng, {mode, false});
+    return {p.pos, p.body_rad};
+}
+
+std::optional<physics::Turn> LookPlanner::searchTurn(const wm::WorldModel& wm) const {
+    if (!wm.self().localized) return physics::Turn{60.0};
+    const int now = wm.time();
+    const double body = wm.self().body_rad;
+    // What the neck alone can show at the next see (the body as it is now).
+    double reach = 0.0;
+    for (ViewWidth w : kWidths) {
+        const double half = ViewRules::halfAngleDeg(w);
+        for (double n = -kMaxNeckDeg; n <= kMaxNeckDeg; n += 10.0)
+            reach = std::max(reach, coneWeight(body + degToRad(n), half, now) / (2.0 * half / kSectorDeg));
+    }
+    // Worth a look: at least a third of a cone of directions not looked at recently.
+    if (reach >= 0.34) return std::nullopt;
+    // Face the least recently seen direction (as far as one turn goes).
+    double best = -1.0, best_dir = body + geom::kPi;
+    for (int s = 0; s < kSectors; ++s) {
+        const double c = sectorCentreRad(s);
+        const double w = coneWeight(c, 90.0, now);
+        if (w > best + 1e-9) {
+            best = w;
+            best_dir = c;
+        }
+    }
+    physics::PlayerState p;
+    p.vel = wm.self().vel;
+    p.body_rad = body;
+    p.type_index = std::clamp(wm.self().type, 0, static_cast<int>(wm.model().types.size()) - 1);
+    const double want = normalizeRad(best_dir - body);
+    return physics::Turn{std::round(physics::turnMomentDegFor(wm.model(), p, want))};
+}
+
+LookCommand LookPlanner::plan(const wm::WorldModel& wm, const physics::BodyCommand& body) {
+    const Pose next = nextPose(wm, body);
+    if (!wm.self().localized) {
+        // No pose yet: any cone shows flags; keep the view and the neck.
+        return {std::nullopt, std::nullopt, "localise"};
+    }
+    if (ballLost(wm)) return search(wm, next);
+    return track(wm, next);
+}
+
+LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
+    const int now = wm.time();
+    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
+    const auto& b = wm.ball();
+    const wm::Cov2 pc = b.pos_cov;
+    const wm::Cov2 vc = wm.ballVelCov();
+    double best_n = 0.0;
+    ViewWidth best_w = ViewWidth::Wide;
+    bool found = false;
+    int best_k = 0;
+    for (ViewWidth w : kWidths) {
+        if (!allowed(w)) continue;
+        const int k = ViewRules::nextSee(w, now, last_see) - now;
+        const Vec2 ball = ballAhead(wm, k);
+        const Vec2 rel = ball - next.pos;
+        const double dist = std::max(0.3, rel.norm());
+        const double rel_deg = radToDeg(normalizeRad(rel.angleRad() - next.body_rad));
+        const double n = std::clamp(rel_deg, -kMaxNeckDeg, kMaxNeckDeg);
+        // Where the ball may be: 3 sigma of the position belief k cycles on, as an angle.
+        const double var = pc.xx + pc.yy + k * k * (vc.xx + vc.yy);
+        const double margin =
+            std::clamp(radToDeg(3.0 * std::sqrt(std::max(0.0, var)) / dist), 3.0, 25.0);
+        const bool in_cone = std::abs(rel_deg - n) + margin < ViewRules::halfAngleDeg(w);
+        // The soonest see that holds the ball; on equal waits the narrower (listed first).
+        if (in_cone && (!found || k < best_k)) {
+            best_n = n;
+            best_w = w;
+            best_k = k;
+            found = true;
+        }
+    }
+    if (!found) {
+        // The ball is outside every cone the neck reaches from the next pose: the widest one,
+        // as close to it as the neck goes.
+        const Vec2 rel = ballAhead(wm, 1) - next.pos;
+        best_n = std::clamp(radToDeg(normalizeRad(rel.angleRad() - next.body_rad)), -kMaxNeckDeg,
+                            kMaxNeckDeg);
+        best_w = policy_ == ViewPolicy::Auto ? ViewWidth::Wide : fixedWidth();
+    }
+    return finish(wm, best_n, best_w, next, "track");
+}
+
+LookCommand LookPlanner::search(const wm::WorldModel& wm, const Pose& next) {
+    const int now = wm.time();
+    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
+    double best = -1.0, best_n = 0.0;
+    ViewWidth best_w = ViewWidth::Wide;
+    for (ViewWidth w : kWidths) {
+        if (!allowed(w)) continue;
+        const int k = ViewRules::nextSee(w, now, last_see) - now;
+        const double half = ViewRules::halfAngleDeg(w);
+        for (double n = -kMaxNeckDeg; n <= kMaxNeckDeg + 1e-9; n += 5.0) {
+            // Directions shown per cycle of waiting, with a slight preference for the see
+            // that comes sooner (it also lets the next look use what this one showed).
+            const double score = coneWeight(next.body_rad + degToRad(n), half, now) / std::pow(k, 1.1);
+            if (score > best + 1e-9) {
+                best = score;
+                best_n = n;
+                best_w = w;
+            }
+        }
+    }
+    return finish(wm, best_n, best_w, next, "search");
+}
+
+LookCommand LookPlanner::finish(const wm::WorldModel& wm, double head_rel_body_deg, ViewWidth w,
+                                const Pose& /*next*/, const char* what) const {
+    LookCommand out;
+    out.what = what;
+    // Whole degrees: sense_body truncates the neck angle, so an integer neck stays known
+    // exactly even if a turn_neck were lost.
+    const double want = std::round(std::clamp(head_rel_body_deg, -kMaxNeckDeg, kMaxNeckDeg));
+    const double cur = std::round(radToDeg(wm.self().neck_rad));
+    const double moment = want - cur;
+    if (std::abs(moment) >= 0.5) out.turn_neck_deg = moment;
+    if (w != wm.self().view_width) out.view = w;
+    return out;
+}
+
+}  // namespace rc2d::agent

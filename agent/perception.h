@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "net/protocol/messages.h"
+#include "sim/physics/command.h"
+#include "worldmodel/world_model.h"
+
+namespace rc2d::agent {
+
+/// Which view width the player keeps (Auto: chosen every cycle for the ball).
+enum class ViewPolicy { Auto, Narrow, Normal, Wide };
+
+/// The neck and view commands of one cycle.
+struct LookCommand {
+    std::optional<double> turn_neck_deg;   ///< neck moment (deg), absent = keep the neck
+    std::optional<net::ViewWidth> view;    ///< a change_view to send, absent = keep the width
+    const char* what = "";                 ///< "track", "search", "scan" (for the log)
+};
+
+/// The visual state the look planner needs from the server's view rules (rcssserver-model.md
+/// §9.4, synch see): a see comes in the first cycle whose count of cycles since the last see
+/// reaches the width's interval (narrow 1, normal 2, wide 3); change_view acts at once.
+struct ViewRules {
+    /// Half the view cone (deg) of a width: 30, 60, 90.
+    static double halfAngleDeg(net::ViewWidth w);
+    /// Cycles between sees of a width: 1, 2, 3.
+    static int interval(net::ViewWidth w);
+    /// The cycle of the next see if the width is w from now on, given the cycle now and the
+    /// cycle of the last see.
+    static int nextSee(net::ViewWidth w, int now, int last_see);
+};
+
+/// Where the player looks: neck and view width for the ball, chosen after the body command of
+/// the cycle is known (the neck is aimed for the pose that command gives at the next see).
+/// With a ball belief it keeps the ball in the cone of the next see, with the narrowest width
+/// that still holds it (narrow gives a see every cycle, which settles the ball velocity
+/// fastest). Without one (never seen, lost, or play restarted) it searches: it remembers when
+/// each direction was last in a view cone and turns the neck (and picks the width) to show
+/// the directions looked at least recently; searchTurn() says when the neck cannot reach them
+/// and the body has to turn.
+class LookPlanner {
+public:
+    explicit LookPlanner(ViewPolicy policy = ViewPolicy::Auto) : policy_(policy) {}
+
+    /// Call once per cycle before planning: records the cone of this cycle's see.
+    void observe(const wm::WorldModel& wm);
+    /// true when the ball belief is too poor to act on (search instead of chasing it).
+    bool ballLost(const wm::WorldModel& wm) const;
+    /// While searching: a body turn (moment, deg) when no direction the neck can reach next
+    /// cycle is worth a look, else nullopt (the body may do anything).
+    std::optional<physics::Turn> searchTurn(const wm::WorldModel& wm) const;
+    /// The neck and view for the body command `body` sent this cycle.
+    LookCommand plan(const wm::WorldModel& wm, const physics::BodyCommand& body);
+
+    /// Sectors of the search memory (world frame, 10 degrees each).
+    static constexpr int kSectors = 36;
+
+private:
+    struct Pose {
+        geom::Vec2 pos;
+        double body_rad = 0.0;
+    };
+    bool allowed(net::ViewWidth w) const;
+    net::ViewWidth fixedWidth() const;
+    Pose nextPose(const wm::WorldModel& wm, const physics::BodyCommand& body) const;
+    double sectorWeight(int sector, int now) const;
+    double coneWeight(double head_rad, double half_deg, int now) const;
+    LookCommand track(const wm::WorldModel& wm, const Pose& next);
+    LookCommand search(const wm::WorldModel& wm, const Pose& next);
+    LookCommand finish(const wm::WorldModel& wm, double head_rel_body_deg, net::ViewWidth w,
+                       const Pose& next, const char* what) const;
+
+    ViewPolicy policy_;
+    std::array<int, kSectors> seen_at_{};  ///< cycle each sector was last in a see's cone
+    int lost_since_ = -1;                  ///< cycle the current search began
+    int observed_see_ = -1;
+};
+
+}  // namespace rc2d::agent
