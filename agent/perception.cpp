@@ -151,34 +151,46 @@ LookPlanner::Pose LookPlanner::nextPose(const wm::WorldModel& wm,
     return {p.pos, p.body_rad};
 }
 
-std::optional<physics::Turn> LookPlanner::searchTurn(const wm::WorldModel& wm) const {
-    if (!wm.self().localized) return physics::Turn{60.0};
+double LookPlanner::bestLook(const wm::WorldModel& wm, double body_rad, bool neck_only,
+                             double* best_head_rad, ViewWidth* best_width, double* best_neck_deg) const {
     const int now = wm.time();
-    const double body = wm.self().body_rad;
-    // What the neck alone can show at the next see (the body as it is now).
-    double reach = 0.0;
+    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
+    double best = -1.0;
     for (ViewWidth w : kWidths) {
+        if (!allowed(w)) continue;
+        const int k = ViewRules::nextSee(w, now, last_see) - now;
         const double half = ViewRules::halfAngleDeg(w);
-        for (double n = -kMaxNeckDeg; n <= kMaxNeckDeg; n += 10.0)
-            reach = std::max(reach, coneWeight(body + degToRad(n), half, now) / (2.0 * half / kSectorDeg));
-    }
-    // Worth a look: at least a third of a cone of directions not looked at recently.
-    if (reach >= 0.34) return std::nullopt;
-    // Face the least recently seen direction (as far as one turn goes).
-    double best = -1.0, best_dir = body + geom::kPi;
-    for (int s = 0; s < kSectors; ++s) {
-        const double c = sectorCentreRad(s);
-        const double w = coneWeight(c, 90.0, now);
-        if (w > best + 1e-9) {
-            best = w;
-            best_dir = c;
+        const double span = neck_only ? kMaxNeckDeg : 180.0;
+        for (double n = -span; n <= span + 1e-9; n += 5.0) {
+            // Directions shown per cycle of waiting, with a slight preference for the see
+            // that comes sooner (it also lets the next look use what this one showed).
+            const double head = body_rad + degToRad(n);
+            const double score = coneWeight(head, half, now) / std::pow(k, 1.1);
+            if (score > best + 1e-9) {
+                best = score;
+                if (best_head_rad) *best_head_rad = head;
+                if (best_width) *best_width = w;
+                if (best_neck_deg) *best_neck_deg = n;
+            }
         }
     }
+    return best;
+}
+
+std::optional<physics::Turn> LookPlanner::searchTurn(const wm::WorldModel& wm) const {
+    if (!wm.self().localized) return physics::Turn{60.0};
+    const double body = wm.self().body_rad;
+    // The neck alone (body as it is) against any direction: turn only when the neck's best
+    // look is clearly worse than what the body could face.
+    const double by_neck = bestLook(wm, body, true, nullptr, nullptr, nullptr);
+    double head = body;
+    const double anywhere = bestLook(wm, body, false, &head, nullptr, nullptr);
+    if (by_neck >= 0.7 * anywhere) return std::nullopt;
     physics::PlayerState p;
     p.vel = wm.self().vel;
     p.body_rad = body;
     p.type_index = std::clamp(wm.self().type, 0, static_cast<int>(wm.model().types.size()) - 1);
-    const double want = normalizeRad(best_dir - body);
+    const double want = normalizeRad(head - body);
     return physics::Turn{std::round(physics::turnMomentDegFor(wm.model(), p, want))};
 }
 
@@ -235,26 +247,10 @@ LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
 }
 
 LookCommand LookPlanner::search(const wm::WorldModel& wm, const Pose& next) {
-    const int now = wm.time();
-    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
-    double best = -1.0, best_n = 0.0;
-    ViewWidth best_w = ViewWidth::Wide;
-    for (ViewWidth w : kWidths) {
-        if (!allowed(w)) continue;
-        const int k = ViewRules::nextSee(w, now, last_see) - now;
-        const double half = ViewRules::halfAngleDeg(w);
-        for (double n = -kMaxNeckDeg; n <= kMaxNeckDeg + 1e-9; n += 5.0) {
-            // Directions shown per cycle of waiting, with a slight preference for the see
-            // that comes sooner (it also lets the next look use what this one showed).
-            const double score = coneWeight(next.body_rad + degToRad(n), half, now) / std::pow(k, 1.1);
-            if (score > best + 1e-9) {
-                best = score;
-                best_n = n;
-                best_w = w;
-            }
-        }
-    }
-    return finish(wm, best_n, best_w, next, "search");
+    double n = 0.0;
+    ViewWidth w = ViewWidth::Wide;
+    bestLook(wm, next.body_rad, true, nullptr, &w, &n);
+    return finish(wm, n, w, next, "search");
 }
 
 LookCommand LookPlanner::finish(const wm::WorldModel& wm, double head_rel_body_deg, ViewWidth w,

@@ -43,7 +43,9 @@ struct ViewRules {
 /// and the body has to turn.
 class LookPlanner {
 public:
-    explicit LookPlanner(ViewPolicy policy = ViewPolicy::Auto) : policy_(policy) {}
+    explicit LookPlanner(ViewPolicy policy = ViewPolicy::Auto) : policy_(policy) {
+        seen_at_.fill(kNever);
+    }
 
     /// Call once per cycle before planning: records the cone of this cycle's see.
     void observe(const wm::WorldModel& wm);
@@ -68,11 +70,16 @@ private:
     Pose nextPose(const wm::WorldModel& wm, const physics::BodyCommand& body) const;
     double sectorWeight(int sector, int now) const;
     double coneWeight(double head_rad, double half_deg, int now) const;
+    /// The best search look for the next see with the body at body_rad: the neck within its
+    /// range (neck_only) or the head anywhere; returns its score and where it looks.
+    double bestLook(const wm::WorldModel& wm, double body_rad, bool neck_only,
+                    double* best_head_rad, net::ViewWidth* best_width, double* best_neck_deg) const;
     LookCommand track(const wm::WorldModel& wm, const Pose& next);
     LookCommand search(const wm::WorldModel& wm, const Pose& next);
     LookCommand finish(const wm::WorldModel& wm, double head_rel_body_deg, net::ViewWidth w,
                        const Pose& next, const char* what) const;
 
+    static constexpr int kNever = -1000000;
     ViewPolicy policy_;
     std::array<int, kSectors> seen_at_{};  ///< cycle each sector was last in a see's cone
     int lost_since_ = -1;                  ///< cycle the current search began

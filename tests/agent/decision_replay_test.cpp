@@ -59,6 +59,8 @@ physics::BodyCommand canonical(const physics::BodyCommand& c) {
     return c;
 }
 
+std::string show(const physics::BodyCommand& c);
+
 bool same(const physics::BodyCommand& a0, const physics::BodyCommand& b0, double tol) {
     const auto a = canonical(a0), b = canonical(b0);
     if (a.index() != b.index()) return false;
@@ -68,12 +70,13 @@ bool same(const physics::BodyCommand& a0, const physics::BodyCommand& b0, double
     }
     if (const auto* x = std::get_if<physics::Turn>(&a))
         return std::abs(x->moment_deg - std::get<physics::Turn>(b).moment_deg) <= tol;
-    return std::holds_alternative<physics::NoCommand>(a);
+    return show(a) == show(b);  // kick, move, ...: the text the server gets
 }
 
 std::string show(const physics::BodyCommand& c) {
-    std::string s;
-    net::appendCommand(s, net::Command{canonical(c)});
+    physics::PlayerCommands pc;
+    pc.body = canonical(c);
+    const std::string s = net::serializeCommands(pc);
     return s.empty() ? "(none)" : s;
 }
 

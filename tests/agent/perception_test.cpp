@@ -45,8 +45,10 @@ WorldModel startAt(Vec2 pos, double body_deg, net::ViewWidth w) {
 }
 
 /// A see at cycle t from (pos, body + neck), with the ball at `ball` if it is in the cone.
-net::See seeWithBall(Vec2 pos, double head_deg, net::ViewWidth w, std::optional<Vec2> ball) {
+net::See seeWithBall(int time, Vec2 pos, double head_deg, net::ViewWidth w,
+                     std::optional<Vec2> ball) {
     net::See see = rc2d::wm::test::synthSee(pos, degToRad(head_deg), ViewRules::halfAngleDeg(w));
+    see.time = time;
     if (ball) {
         const Vec2 rel = *ball - pos;
         net::SeenBall b;
@@ -76,7 +78,7 @@ TEST(ViewRules, NextSeeFollowsTheServersCounter) {
 TEST(LookPlanner, TracksTheBallWithTheNarrowestConeThatHoldsIt) {
     WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Normal);
     const Vec2 ball = Vec2::polar(10.0, degToRad(40.0));
-    wm.onSee(seeWithBall({0, 0}, 0.0, net::ViewWidth::Normal, ball));
+    wm.onSee(seeWithBall(0, {0, 0}, 0.0, net::ViewWidth::Normal, ball));
     ASSERT_TRUE(wm.ball().known);
     LookPlanner look;
     look.observe(wm);
@@ -93,7 +95,7 @@ TEST(LookPlanner, TracksTheBallWithTheNarrowestConeThatHoldsIt) {
 TEST(LookPlanner, AimsTheNeckForTheBodyOfTheCommandSent) {
     WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Normal);
     const Vec2 ball = Vec2::polar(10.0, degToRad(40.0));
-    wm.onSee(seeWithBall({0, 0}, 0.0, net::ViewWidth::Normal, ball));
+    wm.onSee(seeWithBall(0, {0, 0}, 0.0, net::ViewWidth::Normal, ball));
     LookPlanner look;
     look.observe(wm);
     const auto cmd = look.plan(wm, physics::Turn{60.0});
@@ -111,7 +113,7 @@ TEST(LookPlanner, WidensTheViewWhenTheNeckCannotReach) {
     wm.onCommandsSent(c);
     wm.onSenseBody(senseBody(1, net::ViewWidth::Normal, 90.0));
     const Vec2 ball = Vec2::polar(10.0, degToRad(150.0));
-    wm.onSee(seeWithBall({0, 0}, 90.0, net::ViewWidth::Normal, ball));
+    wm.onSee(seeWithBall(1, {0, 0}, 90.0, net::ViewWidth::Normal, ball));
     ASSERT_TRUE(wm.ball().known);
     LookPlanner look;
     look.observe(wm);
@@ -149,7 +151,7 @@ TEST(LookPlanner, TurnsTheBodyOnlyWhenTheNeckCannotReach) {
         wm.onCommandsSent(c);
         neck = want;
         wm.onSenseBody(senseBody(t, net::ViewWidth::Normal, neck));
-        wm.onSee(seeWithBall({0, 0}, neck, net::ViewWidth::Normal, std::nullopt));
+        wm.onSee(seeWithBall(t, {0, 0}, neck, net::ViewWidth::Normal, std::nullopt));
         look.observe(wm);
         ++t;
     }
