@@ -19,6 +19,9 @@ constexpr double kDeg = kPi / 180.0;
 // A quantity rounded to a step s is off by U(-s/2, s/2): variance s²/12.
 constexpr double kDirVar = kDeg * kDeg / 12.0;   // directions rounded to whole degrees
 constexpr double kRoundVar = 0.1 * 0.1 / 12.0;   // distances rounded to 0.1 m
+// Mahalanobis² beyond which the predicted pose contradicts the flags (3 degrees of freedom:
+// p < 1e-6): the prediction is dropped, not averaged in.
+constexpr double kPriorGate = 30.0;
 
 struct FlagObs {
     Vec2 world;    // own-frame landmark position
@@ -130,59 +133,85 @@ std::optional<PoseEstimate> SelfLocalizer::localize(const net::See& see,
 
     Mat3 info;
     bool line_used = false;
-    for (int iter = 0; iter < 5; ++iter) {
-        info.setZero();
-        Vec3 grad = Vec3::Zero();
-        const double c = std::cos(head), s = std::sin(head);
-        for (const auto& f : flags) {
-            const Vec2 w = f.world - pos;
-            const Vec2 q{c * w.x + s * w.y, -s * w.x + c * w.y};  // R(-head)·w
-            const Vec2 e = q - f.rel;
-            const double rn = f.rel.norm();
-            const Vec2 u = rn > 1e-6 ? f.rel / rn : Vec2{1.0, 0.0};
-            const Vec2 ut{-u.y, u.x};
-            // d q / d(x, y, head)
-            const Vec2 dqx{-c, s}, dqy{-s, -c}, dqh{q.y, -q.x};
-            const Vec3 jr(u.dot(dqx), u.dot(dqy), u.dot(dqh));
-            const Vec3 jt(ut.dot(dqx), ut.dot(dqy), ut.dot(dqh));
-            info += jr * jr.transpose() / f.var_r + jt * jt.transpose() / f.var_t;
-            grad += jr * (u.dot(e) / f.var_r) + jt * (ut.dot(e) / f.var_t);
+    // Gauss-Newton from the start point; with_prior adds the predicted pose as a measurement.
+    auto fit = [&](bool with_prior, Vec2& pos, double& head) -> bool {
+        line_used = false;
+        for (int iter = 0; iter < 5; ++iter) {
+            info.setZero();
+            Vec3 grad = Vec3::Zero();
+            const double c = std::cos(head), s = std::sin(head);
+            for (const auto& f : flags) {
+                const Vec2 w = f.world - pos;
+                const Vec2 q{c * w.x + s * w.y, -s * w.x + c * w.y};  // R(-head)·w
+                const Vec2 e = q - f.rel;
+                const double rn = f.rel.norm();
+                const Vec2 u = rn > 1e-6 ? f.rel / rn : Vec2{1.0, 0.0};
+                const Vec2 ut{-u.y, u.x};
+                // d q / d(x, y, head)
+                const Vec2 dqx{-c, s}, dqy{-s, -c}, dqh{q.y, -q.x};
+                const Vec3 jr(u.dot(dqx), u.dot(dqy), u.dot(dqh));
+                const Vec3 jt(ut.dot(dqx), ut.dot(dqy), ut.dot(dqh));
+                info += jr * jr.transpose() / f.var_r + jt * jt.transpose() / f.var_t;
+                grad += jr * (u.dot(e) / f.var_r) + jt * (ut.dot(e) / f.var_t);
+            }
+            if (line) {
+                const double theta = thetaFromLineDir(line->dir_rad / kDeg);
+                const double n = normalFor(line->own, pos);
+                // Head: theta = n - head.
+                const double eh = normalizeRad(head - (n - theta));
+                const Vec3 jh(0.0, 0.0, 1.0);
+                info += jh * jh.transpose() / kDirVar;
+                grad += jh * (eh / kDirVar);
+                // Distance to the line along its normal = D cos(theta).
+                const Vec2 nv = Vec2::polar(1.0, n);
+                const double ed = (pointOn(line->own) - pos).dot(nv) - line->dist * std::cos(theta);
+                const double var_d = line->dist * line->dist * qstep_l_ * qstep_l_ / 12.0 +
+                                     kRoundVar + std::pow(line->dist * std::sin(theta), 2) * kDirVar;
+                const Vec3 jd(-nv.x, -nv.y, 0.0);
+                info += jd * jd.transpose() / var_d;
+                grad += jd * (ed / var_d);
+                line_used = true;
+            }
+            if (with_prior) {
+                Mat3 pc;
+                for (int i = 0; i < 9; ++i) pc(i / 3, i % 3) = prior->cov[i];
+                const Mat3 pinfo = pc.inverse();
+                const Vec3 ep(pos.x - prior->pos.x, pos.y - prior->pos.y,
+                              normalizeRad(head - prior->head_rad));
+                info += pinfo;
+                grad += pinfo * ep;
+            }
+            const Eigen::LDLT<Mat3> ldlt(info);
+            if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
+            const Vec3 step = -ldlt.solve(grad);
+            if (!step.allFinite()) return false;
+            pos += Vec2{step(0), step(1)};
+            head = normalizeRad(head + step(2));
+            if (step.norm() < 1e-7) break;
         }
-        if (line) {
-            const double theta = thetaFromLineDir(line->dir_rad / kDeg);
-            const double n = normalFor(line->own, pos);
-            // Head: theta = n - head.
-            const double eh = normalizeRad(head - (n - theta));
-            const Vec3 jh(0.0, 0.0, 1.0);
-            info += jh * jh.transpose() / kDirVar;
-            grad += jh * (eh / kDirVar);
-            // Distance to the line along its normal = D cos(theta).
-            const Vec2 nv = Vec2::polar(1.0, n);
-            const double ed = (pointOn(line->own) - pos).dot(nv) - line->dist * std::cos(theta);
-            const double var_d = line->dist * line->dist * qstep_l_ * qstep_l_ / 12.0 + kRoundVar +
-                                 std::pow(line->dist * std::sin(theta), 2) * kDirVar;
-            const Vec3 jd(-nv.x, -nv.y, 0.0);
-            info += jd * jd.transpose() / var_d;
-            grad += jd * (ed / var_d);
-            line_used = true;
-        }
-        if (prior) {
+        return true;
+    };
+    bool use_prior = prior.has_value();
+    if (use_prior && flags.size() >= 2) {
+        // The prior may be wrong (a move the server refused, a trainer or referee placing us,
+        // a collision): fuse it only if the flags alone agree with it.
+        Vec2 p_alone = pos;
+        double h_alone = head;
+        if (fit(false, p_alone, h_alone)) {
             Mat3 pc;
             for (int i = 0; i < 9; ++i) pc(i / 3, i % 3) = prior->cov[i];
-            const Mat3 pinfo = pc.inverse();
-            const Vec3 ep(pos.x - prior->pos.x, pos.y - prior->pos.y,
-                          normalizeRad(head - prior->head_rad));
-            info += pinfo;
-            grad += pinfo * ep;
+            const Mat3 s_cov = info.inverse() + pc;
+            const Vec3 d(p_alone.x - prior->pos.x, p_alone.y - prior->pos.y,
+                         normalizeRad(h_alone - prior->head_rad));
+            const double m2 = d.dot(s_cov.inverse() * d);
+            if (!std::isfinite(m2) || m2 > kPriorGate) {
+                use_prior = false;
+                pos = p_alone;
+                head = h_alone;
+            }
         }
-        const Eigen::LDLT<Mat3> ldlt(info);
-        if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return std::nullopt;
-        const Vec3 step = -ldlt.solve(grad);
-        if (!step.allFinite()) return std::nullopt;
-        pos += Vec2{step(0), step(1)};
-        head = normalizeRad(head + step(2));
-        if (step.norm() < 1e-7) break;
     }
+    if (!fit(use_prior, pos, head)) return std::nullopt;
     const Mat3 cov = info.inverse();
     if (!cov.allFinite() || cov(0, 0) <= 0.0 || cov(1, 1) <= 0.0 || cov(2, 2) <= 0.0)
         return std::nullopt;

@@ -84,4 +84,25 @@ TEST(SelfLocalizer, APriorCarriesAOneFlagSee) {
 }
 
 
+// A confident prediction the flags contradict (a move the server refused, a trainer placing
+// the player elsewhere) must not be averaged in: the flags alone decide.
+TEST(SelfLocalizer, APriorTheFlagsContradictIsDropped) {
+    const Landmarks lm(false);
+    const SelfLocalizer loc(lm);
+    const Vec2 truth{0.0, 0.0};
+    const auto see = rc2d::wm::test::synthSee(truth, degToRad(30.0), 60.0);
+    PoseEstimate prior;
+    prior.pos = {-22.0, -20.0};
+    prior.head_rad = degToRad(30.0);
+    prior.cov = {1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 1e-6};
+    const auto est = loc.localize(see, prior);
+    ASSERT_TRUE(est);
+    EXPECT_LT((est->pos - truth).norm(), 0.6);
+    // A prior that agrees is still used (it pulls the estimate toward itself).
+    prior.pos = truth + Vec2{0.05, 0.0};
+    const auto with = loc.localize(see, prior);
+    ASSERT_TRUE(with);
+    EXPECT_LT((with->pos - prior.pos).norm(), 0.05);
+}
+
 }  // namespace
