@@ -109,7 +109,8 @@ double LookPlanner::coneWeight(double head_rad, double half_deg, int now) const 
 }
 
 bool LookPlanner::allowed(ViewWidth w) const {
-    return policy_ == ViewPolicy::Auto || w == fixedWidth();
+    if (policy_ != ViewPolicy::Auto) return w == fixedWidth();
+    return !narrow_only_ || w == ViewWidth::Narrow;
 }
 
 ViewWidth LookPlanner::fixedWidth() const {
@@ -200,8 +201,11 @@ LookCommand LookPlanner::plan(const wm::WorldModel& wm, const physics::BodyComma
         // No pose yet: any cone shows flags; keep the view and the neck.
         return {std::nullopt, std::nullopt, "localise"};
     }
-    if (ballLost(wm)) return search(wm, next);
-    return track(wm, next);
+    // Before kick-off (and whenever we move ourselves) the pose may change in ways the belief
+    // cannot predict (a move the server refuses, a trainer placing us): see every cycle.
+    narrow_only_ = wm.playMode() == net::PlayMode::BeforeKickOff ||
+                   std::holds_alternative<physics::Move>(body);
+    return ballLost(wm) ? search(wm, next) : track(wm, next);
 }
 
 LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
@@ -241,7 +245,9 @@ LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
         const Vec2 rel = ballAhead(wm, 1) - next.pos;
         best_n = std::clamp(radToDeg(normalizeRad(rel.angleRad() - next.body_rad)), -kMaxNeckDeg,
                             kMaxNeckDeg);
-        best_w = policy_ == ViewPolicy::Auto ? ViewWidth::Wide : fixedWidth();
+        best_w = policy_ != ViewPolicy::Auto ? fixedWidth()
+                 : narrow_only_             ? ViewWidth::Narrow
+                                            : ViewWidth::Wide;
     }
     return finish(wm, best_n, best_w, next, "track");
 }

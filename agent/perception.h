@@ -84,6 +84,7 @@ private:
     std::array<int, kSectors> seen_at_{};  ///< cycle each sector was last in a see's cone
     int lost_since_ = -1;                  ///< cycle the current search began
     int observed_see_ = -1;
+    bool narrow_only_ = false;             ///< this cycle: a see every cycle (pose uncertain)
 };
 
 }  // namespace rc2d::agent
