@@ -71,8 +71,8 @@ int ViewRules::nextSee(ViewWidth w, int now, int last_see) {
 
 void LookPlanner::observe(const wm::WorldModel& wm) {
     const int now = wm.time();
-    if (wm.seeThisCycle() && observed_see_ != now && wm.self().localized) {
-        observed_see_ = now;
+    if (wm.seeThisCycle() && observed_see_ != wm.seeCount() && wm.self().localized) {
+        observed_see_ = wm.seeCount();
         const double head = wm.self().headRad();
         const double half = degToRad(ViewRules::halfAngleDeg(wm.self().view_width));
         for (int s = 0; s < kSectors; ++s) {

@@ -83,7 +83,7 @@ private:
     ViewPolicy policy_;
     std::array<int, kSectors> seen_at_{};  ///< cycle each sector was last in a see's cone
     int lost_since_ = -1;                  ///< cycle the current search began
-    int observed_see_ = -1;
+    long observed_see_ = -1;               ///< WorldModel::seeCount() of the last see recorded
     bool narrow_only_ = false;             ///< this cycle: a see every cycle (pose uncertain)
 };
 

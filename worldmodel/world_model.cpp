@@ -272,6 +272,7 @@ void WorldModel::onFullstate(const net::Fullstate& fs) {
 
 void WorldModel::onSee(const net::See& see) {
     see_time_ = see.time;
+    ++see_count_;
     // The fullstate of this cycle is the truth: the see has nothing to add (use_fullstate).
     if (fullstateThisCycle()) return;
     const SelfLocalizer loc(landmarks_, model_.server.quantize_step_l);

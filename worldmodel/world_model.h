@@ -111,6 +111,8 @@ public:
     bool seeThisCycle() const { return see_time_ == time_ && have_time_; }
     /// true if a fullstate of the current cycle has set the belief.
     bool fullstateThisCycle() const { return fullstate_time_ == time_ && have_time_; }
+    /// Sees received so far (time stands still before kick-off, so cycles cannot count them).
+    long seeCount() const { return see_count_; }
     /// Cycles since the last see (0: a see arrived this cycle; large before the first one).
     int cyclesSinceSee() const { return see_time_ < 0 ? 1000 : time_ - see_time_; }
     /// The ball filter's velocity covariance ((m/cycle)², own frame).
@@ -144,6 +146,7 @@ private:
     bool have_time_ = false;
     int see_time_ = -1;
     int fullstate_time_ = -1;
+    long see_count_ = 0;
     SelfBelief self_;
     BallBelief ball_;
     BallFilter ball_filter_;
