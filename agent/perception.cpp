@@ -36,6 +36,12 @@ int sectorOf(double own_rad) {
 
 double sectorCentreRad(int s) { return degToRad((s + 0.5) * kSectorDeg - 180.0); }
 
+/// Whether a direction lies in a cone (open, as the server's test; a centre exactly on the
+/// edge is outside whatever the rounding of the angles).
+bool inCone(double dir_rad, double head_rad, double half_rad) {
+    return std::abs(normalizeRad(dir_rad - head_rad)) < half_rad - 1e-6;
+}
+
 /// Noise-free position of the ball k cycles ahead (MPObject::_inc without a kick).
 Vec2 ballAhead(const wm::WorldModel& wm, int k) {
     const double d = wm.serverParams().ball_decay;
@@ -77,7 +83,7 @@ void LookPlanner::observe(const wm::WorldModel& wm) {
         const double half = degToRad(ViewRules::halfAngleDeg(wm.self().view_width));
         for (int s = 0; s < kSectors; ++s) {
             // A sector counts as seen when its centre was inside the cone.
-            if (std::abs(normalizeRad(sectorCentreRad(s) - head)) < half) seen_at_[static_cast<std::size_t>(s)] = now;
+            if (inCone(sectorCentreRad(s), head, half)) seen_at_[static_cast<std::size_t>(s)] = now;
         }
     }
     if (ballLost(wm)) {
@@ -104,7 +110,7 @@ double LookPlanner::coneWeight(double head_rad, double half_deg, int now) const 
     double w = 0.0;
     const double half = degToRad(half_deg);
     for (int s = 0; s < kSectors; ++s)
-        if (std::abs(normalizeRad(sectorCentreRad(s) - head_rad)) < half) w += sectorWeight(s, now);
+        if (inCone(sectorCentreRad(s), head_rad, half)) w += sectorWeight(s, now);
     return w;
 }
 
@@ -156,7 +162,7 @@ double LookPlanner::bestLook(const wm::WorldModel& wm, double body_rad, bool nec
                              double* best_head_rad, ViewWidth* best_width, double* best_neck_deg) const {
     const int now = wm.time();
     const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
-    double best = -1.0;
+    double best = -1.0, best_n = 1e9;
     for (ViewWidth w : kWidths) {
         if (!allowed(w)) continue;
         const int k = ViewRules::nextSee(w, now, last_see) - now;
@@ -167,7 +173,10 @@ double LookPlanner::bestLook(const wm::WorldModel& wm, double body_rad, bool nec
             // that comes sooner (it also lets the next look use what this one showed).
             const double head = body_rad + degToRad(n);
             const double score = coneWeight(head, half, now) / std::pow(k, 1.1);
-            if (score > best + 1e-9) {
+            // Equal looks: the one nearest the body (the smaller turn or neck).
+            const bool nearer = std::abs(n) < std::abs(best_n);
+            if (score > best + 1e-9 || (score > best - 1e-9 && nearer)) {
+                best_n = n;
                 best = score;
                 if (best_head_rad) *best_head_rad = head;
                 if (best_width) *best_width = w;
@@ -181,12 +190,18 @@ double LookPlanner::bestLook(const wm::WorldModel& wm, double body_rad, bool nec
 std::optional<physics::Turn> LookPlanner::searchTurn(const wm::WorldModel& wm) const {
     if (!wm.self().localized) return physics::Turn{60.0};
     const double body = wm.self().body_rad;
-    // The neck alone (body as it is) against any direction: turn only when the neck's best
-    // look is clearly worse than what the body could face.
+    // NeckFirst: the neck alone (body as it is) against any direction; turn only when the
+    // neck's best look is clearly worse than what the body could face.
     const double by_neck = bestLook(wm, body, true, nullptr, nullptr, nullptr);
     double head = body;
     const double anywhere = bestLook(wm, body, false, &head, nullptr, nullptr);
-    if (by_neck >= 0.7 * anywhere) return std::nullopt;
+    if (search_body_ == SearchBody::FaceTheLook) {
+        // The body command is idle while the ball is unknown: face where the next see looks,
+        // so that the chase starts facing the ball if it is there.
+        if (std::abs(normalizeRad(head - body)) < degToRad(5.0)) return std::nullopt;
+    } else if (by_neck >= 0.7 * anywhere) {
+        return std::nullopt;
+    }
     physics::PlayerState p;
     p.vel = wm.self().vel;
     p.body_rad = body;

@@ -33,17 +33,24 @@ struct ViewRules {
     static int nextSee(net::ViewWidth w, int now, int last_see);
 };
 
+/// What the body does while the ball is searched for (its command is otherwise idle).
+enum class SearchBody {
+    FaceTheLook,  ///< turn toward the direction the next see looks at (the neck does the rest)
+    NeckFirst,    ///< keep still while the neck reaches directions worth a look; turn otherwise
+};
+
 /// Where the player looks: neck and view width for the ball, chosen after the body command of
 /// the cycle is known (the neck is aimed for the pose that command gives at the next see).
 /// With a ball belief it keeps the ball in the cone of the next see, with the narrowest width
 /// that still holds it (narrow gives a see every cycle, which settles the ball velocity
 /// fastest). Without one (never seen, lost, or play restarted) it searches: it remembers when
 /// each direction was last in a view cone and turns the neck (and picks the width) to show
-/// the directions looked at least recently; searchTurn() says when the neck cannot reach them
-/// and the body has to turn.
+/// the directions looked at least recently; searchTurn() gives the body's turn (SearchBody).
 class LookPlanner {
 public:
-    explicit LookPlanner(ViewPolicy policy = ViewPolicy::Auto) : policy_(policy) {
+    explicit LookPlanner(ViewPolicy policy = ViewPolicy::Auto,
+                         SearchBody search_body = SearchBody::FaceTheLook)
+        : policy_(policy), search_body_(search_body) {
         seen_at_.fill(kNever);
     }
 
@@ -51,8 +58,9 @@ public:
     void observe(const wm::WorldModel& wm);
     /// true when the ball belief is too poor to act on (search instead of chasing it).
     bool ballLost(const wm::WorldModel& wm) const;
-    /// While searching: a body turn (moment, deg) when no direction the neck can reach next
-    /// cycle is worth a look, else nullopt (the body may do anything).
+    /// While searching: the body's turn (moment, deg), or nullopt to keep the body still.
+    /// FaceTheLook turns toward the best look for the next see (ties: the smallest turn);
+    /// NeckFirst turns only when the neck's best look is clearly worse than the best anywhere.
     std::optional<physics::Turn> searchTurn(const wm::WorldModel& wm) const;
     /// The neck and view for the body command `body` sent this cycle.
     LookCommand plan(const wm::WorldModel& wm, const physics::BodyCommand& body);
@@ -81,6 +89,7 @@ private:
 
     static constexpr int kNever = -1000000;
     ViewPolicy policy_;
+    SearchBody search_body_;
     std::array<int, kSectors> seen_at_{};  ///< cycle each sector was last in a see's cone
     int lost_since_ = -1;                  ///< cycle the current search began
     long observed_see_ = -1;               ///< WorldModel::seeCount() of the last see recorded

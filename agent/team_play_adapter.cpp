@@ -108,7 +108,8 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
     return v;
 }
 
-TeamPlay::TeamPlay(TeamPlayConfig cfg) : cfg_(std::move(cfg)), look_(cfg_.view) {
+TeamPlay::TeamPlay(TeamPlayConfig cfg)
+    : cfg_(std::move(cfg)), look_(cfg_.view, cfg_.search_body) {
     if (cfg_.formation_path.empty()) cfg_.formation_path = defaultFormationPath();
     // Validate the formation and the intercept spec at start-up (exceptions allowed here).
     if (!cfg_.formation_path.empty()) {
@@ -148,7 +149,7 @@ Decision TeamPlay::decide(const wm::WorldModel& wm, int slot) {
         physics::BodyCommand body = a.body;
         d.intent = a.intent.data();  // intents are string literals (static storage)
         if (a.intent == "search_ball") {
-            // The brain turns to look for the ball; the neck is faster where it reaches.
+            // The brain turns to look for the ball; the look planner knows where to.
             const auto turn = look_.searchTurn(wm);
             body = turn ? physics::BodyCommand{*turn} : physics::BodyCommand{physics::NoCommand{}};
         }

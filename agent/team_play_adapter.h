@@ -36,6 +36,7 @@ struct TeamPlayConfig {
     /// decision times and intents at exit. Empty: none.
     std::string stats_dir;
     ViewPolicy view = ViewPolicy::Auto;  ///< --view
+    SearchBody search_body = SearchBody::FaceTheLook;  ///< --search-body
 
     /// The intercept spec with --model folded in (throws std::invalid_argument on a bad spec).
     std::string interceptSpec() const;
@@ -48,8 +49,8 @@ team::TeamView makeTeamView(const wm::WorldModel& wm, int unum);
 
 /// The player's brain: the team brain chooses the body command, the look planner
 /// (agent/perception.h) the neck and view for it. Before the first see has localised the
-/// player it turns to find flags; while the ball is lost the body turns only when the neck
-/// cannot show the directions still to be searched. Built once per player process (start-up:
+/// player it turns to find flags; while the ball is lost the look planner's searchTurn()
+/// replaces the brain's search turn. Built once per player process (start-up:
 /// may throw on a bad formation file or intercept spec).
 class TeamPlay {
 public:

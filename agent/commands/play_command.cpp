@@ -22,6 +22,7 @@ struct PlayArgs {
     std::string log_file;
     std::string view = "auto";
     bool ignore_fullstate = false;
+    std::string search_body = "face";
 };
 
 std::shared_ptr<spdlog::logger> playerLogger(const PlayArgs& a) {
@@ -76,6 +77,11 @@ std::function<int()> setupPlay(CLI::App& app) {
     app.add_option("--log-file", args->log_file, "write the log to this file (stderr: warnings only)");
     app.add_option("--record", args->opt.record_path,
                    "write every datagram received (R) and sent (S) to this file");
+    app.add_option("--search-body", args->search_body,
+                   "while the ball is searched for: face = turn toward the next look, neck = "
+                   "turn only when the neck cannot reach")
+        ->check(CLI::IsMember({"face", "neck"}))
+        ->capture_default_str();
     app.add_flag("--ignore-fullstate", args->ignore_fullstate,
                  "keep the vision-only belief even when the server sends (fullstate ...)");
     app.add_option("--intercept", args->opt.brain.intercept,
@@ -98,6 +104,8 @@ std::function<int()> setupPlay(CLI::App& app) {
         args->opt.port = static_cast<std::uint16_t>(args->port);
         args->opt.brain.view = kViews.at(args->view);
         args->opt.use_fullstate = !args->ignore_fullstate;
+        args->opt.brain.search_body = args->search_body == "neck" ? rc2d::agent::SearchBody::NeckFirst
+                                                                  : rc2d::agent::SearchBody::FaceTheLook;
         try {
             auto log = playerLogger(*args);
             rc2d::agent::Player player(args->opt, log);

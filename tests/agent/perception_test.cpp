@@ -124,10 +124,10 @@ TEST(LookPlanner, WidensTheViewWhenTheNeckCannotReach) {
 }
 
 // Searching: the cone of the last see (normal, head 0: -60..60) showed no ball. The next look
-// must show directions outside it, and the neck alone can do that (no body turn).
+// must show directions outside it, and the neck alone can do that (NeckFirst: no body turn).
 TEST(LookPlanner, SearchLooksWhereItHasNotLooked) {
     WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Normal);
-    LookPlanner look;
+    LookPlanner look(rc2d::agent::ViewPolicy::Auto, rc2d::agent::SearchBody::NeckFirst);
     look.observe(wm);
     ASSERT_TRUE(look.ballLost(wm));
     EXPECT_FALSE(look.searchTurn(wm).has_value());
@@ -141,7 +141,7 @@ TEST(LookPlanner, SearchLooksWhereItHasNotLooked) {
 // been looked at since the ball was lost, only the back is left: the body turns to it.
 TEST(LookPlanner, TurnsTheBodyOnlyWhenTheNeckCannotReach) {
     WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Normal);
-    LookPlanner look;
+    LookPlanner look(rc2d::agent::ViewPolicy::Auto, rc2d::agent::SearchBody::NeckFirst);
     look.observe(wm);
     double neck = 0.0;
     int t = 1;
@@ -158,6 +158,20 @@ TEST(LookPlanner, TurnsTheBodyOnlyWhenTheNeckCannotReach) {
     const auto turn = look.searchTurn(wm);
     ASSERT_TRUE(turn.has_value());
     EXPECT_GE(std::abs(turn->moment_deg), 150.0);
+}
+
+// FaceTheLook: the body turns toward the nearest look not yet taken (a narrow cone just
+// outside the last one: its centre at ±90), and the neck then has (almost) nothing to do.
+TEST(LookPlanner, FaceTheLookTurnsTheBodyToTheNextLook) {
+    WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Normal);
+    LookPlanner look;
+    look.observe(wm);
+    const auto turn = look.searchTurn(wm);
+    ASSERT_TRUE(turn.has_value());
+    EXPECT_NEAR(std::abs(turn->moment_deg), 90.0, 1.0);  // at rest: the moment is the turn
+    const auto cmd = look.plan(wm, *turn);
+    EXPECT_LE(std::abs(cmd.turn_neck_deg.value_or(0.0)), 5.0);
+    EXPECT_EQ(cmd.view.value_or(net::ViewWidth::Normal), net::ViewWidth::Narrow);
 }
 
 }  // namespace

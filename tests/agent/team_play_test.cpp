@@ -63,17 +63,30 @@ TEST(TeamPlay, MovesToItsKickOffSpotBeforeKickOff) {
     EXPECT_GT(Vec2(mv.x, mv.y).norm(), 1.0);
 }
 
-// Play on, ball never seen: the brain would turn to look, but the neck reaches directions not
-// yet looked at, so the body stays (turn 0) and the neck turns.
+// Play on, ball never seen, --search-body neck: the brain would turn to look, but the neck
+// reaches directions not yet looked at, so the body stays (turn 0) and the neck turns.
 TEST(TeamPlay, SearchesWithTheNeckBeforeTurningTheBody) {
     WorldModel wm = connected(net::PlayMode::PlayOn);
     wm.onSee(rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0));
-    TeamPlay team(config());
+    TeamPlayConfig c = config();
+    c.search_body = rc2d::agent::SearchBody::NeckFirst;
+    TeamPlay team(c);
     const auto d = team.decide(wm, 0);
     ASSERT_TRUE(std::holds_alternative<physics::Turn>(d.commands.body));
     EXPECT_EQ(std::get<physics::Turn>(d.commands.body).moment_deg, 0.0);
     ASSERT_TRUE(d.commands.turn_neck_deg.has_value());
     EXPECT_GE(std::abs(*d.commands.turn_neck_deg), 60.0);
+    EXPECT_STREQ(d.look, "search");
+}
+
+// The default search turns the body to the next look (not the brain's blind 60 degrees).
+TEST(TeamPlay, SearchTurnsTheBodyToTheNextLook) {
+    WorldModel wm = connected(net::PlayMode::PlayOn);
+    wm.onSee(rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0));
+    TeamPlay team(config());
+    const auto d = team.decide(wm, 0);
+    ASSERT_TRUE(std::holds_alternative<physics::Turn>(d.commands.body));
+    EXPECT_NEAR(std::abs(std::get<physics::Turn>(d.commands.body).moment_deg), 90.0, 1.0);
     EXPECT_STREQ(d.look, "search");
 }
 
