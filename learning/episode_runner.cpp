@@ -13,10 +13,6 @@ namespace rc2d::learn {
 
 namespace ph = rc2d::physics;
 
-bool allowedInActionSet(const ph::BodyCommand& cmd, skills::ActionSet set) {
-    return skills::allowedInActionSet(cmd, set);
-}
-
 EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situation,
                         const ph::Model& env_model, const ph::Model& plan_model, ph::Rng& rng,
                         const EpisodeOptions& options) {

@@ -35,7 +35,7 @@ EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situat
                         const physics::Model& env_model, const physics::Model& plan_model,
                         physics::Rng& rng, const EpisodeOptions& options = {});
 
-/// Whether `cmd` is a legal intercept command under the action set.
-bool allowedInActionSet(const physics::BodyCommand& cmd, skills::ActionSet set);
+// Whether a command is legal under an action set: skills::allowedInActionSet
+// (skills/intercept/intercept_policy.h), shared with the player.
 
 }  // namespace rc2d::learn
