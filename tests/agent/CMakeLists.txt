@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The player's brain wiring and perception (agent/perception.*, agent/team/team_play_adapter.*).
+# The player's brain wiring and perception (agent/perception.*, agent/team_play_adapter.*).
 rc2d_test(test_agent LABEL unit SOURCES perception_test.cpp team_play_test.cpp
           LIBS rc2d::agent)
 target_include_directories(test_agent PRIVATE ${PROJECT_SOURCE_DIR}/tests/worldmodel)

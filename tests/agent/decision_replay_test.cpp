@@ -16,7 +16,7 @@
 #include <string>
 #include <variant>
 
-#include "agent/team/team_play_adapter.h"
+#include "agent/team_play_adapter.h"
 #include "learning/evaluation.h"
 #include "learning/situations.h"
 #include "net/protocol/commands.h"

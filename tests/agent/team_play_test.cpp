@@ -2,7 +2,7 @@
 // The player's only brain (TeamPlay: team brain for the body, look planner for neck and view)
 // on hand-built beliefs: what it does before it knows where it is, before kick-off, and while
 // the ball is lost.
-#include "agent/team/team_play_adapter.h"
+#include "agent/team_play_adapter.h"
 
 #include <gtest/gtest.h>
 
