@@ -55,6 +55,7 @@ int runSimcheck(const Options& o) {
         j["records"] = rep.records;
         j["referees"] = trace.referees;
         j["ok"] = rep.ok();
+        j["within_print_sensitivity"] = rep.within_print_sensitivity;
         for (std::size_t i = 0; i < kQuantityCount; ++i) {
             const auto q = static_cast<Quantity>(i);
             const auto& s = rep.stats[i];
@@ -79,6 +80,8 @@ int runSimcheck(const Options& o) {
         }
         std::printf("tolerance per comparison: abs + 1e-5 x (magnitudes of the printed inputs and output)"
                     " = twice the 6-significant-digit print precision\n");
+        std::printf("records beyond that but within their print sensitivity (inputs moved by their"
+                    " rounding): %d\n", rep.within_print_sensitivity);
         std::printf("%s\n", rep.ok() ? "PASS" : "FAIL");
     }
     return rep.ok() ? 0 : 1;

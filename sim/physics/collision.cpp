@@ -80,7 +80,7 @@ bool anyOverlap(const Model& model, const BallState& ball, std::span<const Playe
 }
 
 void resolve(const Model& model, BallState& ball, std::span<PlayerState> players, StepMode mode,
-             Rng& rng, std::span<Accum> acc) {
+             Rng& rng, std::span<Accum> acc, StepEvents* ev) {
     // acc[0] is the ball, acc[i + 1] player i.
     const double bs = model.server.ball_size;
     const std::size_t n = players.size();
@@ -99,6 +99,7 @@ void resolve(const Model& model, BallState& ball, std::span<PlayerState> players
             if (static_cast<int>(i) == ball.holder || (ball.pos - p.pos).squaredNorm() >= r * r) continue;
             col = true;
             p.collided_ball = true;
+            if (ev != nullptr) detail::touchBall(model, ball, static_cast<int>(i), 0.0, *ev);  // TouchRef::ballTouched
             if (mode == StepMode::PlayOn) {
                 separatePair(ball.pos, bs, p.pos, ps, acc[0], acc[i + 1], rng);
             } else {
@@ -143,16 +144,16 @@ void resolve(const Model& model, BallState& ball, std::span<PlayerState> players
 }  // namespace
 
 void resolveCollisions(const Model& model, BallState& ball, std::span<PlayerState> players,
-                       StepMode mode, Rng& rng) {
+                       StepMode mode, Rng& rng, StepEvents* touches) {
     // With nothing overlapping the server's single pass changes nothing: skip the bookkeeping.
     if (!anyOverlap(model, ball, players)) return;
     constexpr std::size_t kInline = 64;
     if (players.size() + 1 <= kInline) {
         std::array<Accum, kInline> acc{};
-        resolve(model, ball, players, mode, rng, std::span<Accum>(acc.data(), players.size() + 1));
+        resolve(model, ball, players, mode, rng, std::span<Accum>(acc.data(), players.size() + 1), touches);
     } else {
         std::vector<Accum> acc(players.size() + 1);
-        resolve(model, ball, players, mode, rng, acc);
+        resolve(model, ball, players, mode, rng, acc, touches);
     }
 }
 

@@ -19,6 +19,8 @@ inline constexpr double kGoalPostRadius = 0.06;                  ///< m, ServerP
 inline constexpr double kWindWeight = 10000.0;                   ///< ServerParam::WIND_WEIGHT
 inline constexpr double kPenaltyAreaLength = 16.5;               ///< m
 inline constexpr double kPenaltyAreaWidth = 40.32;               ///< m
+inline constexpr double kGoalAreaLength = 5.5;                   ///< m
+inline constexpr double kGoalAreaWidth = 18.32;                  ///< m
 
 /// Leg::dash: one leg's stored dash, power clamped to [min_dash_power, max_dash_power], the
 /// direction (deg, relative to the body) clamped and discretised by dash_angle_step.
@@ -47,6 +49,10 @@ Vec2 dashAccel(const Model& model, const PlayerState& player, double power, doub
 
 /// Noise-free Player::turn body change (rad) for (turn moment_deg) at the current speed.
 double turnDeltaRad(const Model& model, const PlayerState& player, double moment_deg);
+
+/// Where a goalie's held ball is: pos + polar(player_size + ball_size, body) (Stadium::
+/// incMovableObjects, "move_caught_ball").
+Vec2 heldBallPos(const Model& model, const PlayerState& goalie);
 
 /// Player::kickableArea: player_size + ball_size + kickable_margin of the player's type (m).
 double kickableArea(const Model& model, const PlayerState& player);

@@ -54,14 +54,31 @@ inline bool kickAllowed(StepMode m) { return m == StepMode::PlayOn || m == StepM
 void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng);
 void applyTurnNeck(const Model& model, PlayerState& p, double moment_deg);
 void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
-               StepMode mode, Rng& rng, StepEvents& ev);
+               StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
 void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                 const Tackle& t, StepMode mode, Rng& rng, StepEvents& ev);
+                 const Tackle& t, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
 void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                 const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
 /// Player::move; true if the move was applied (it then fills the leg slots).
 bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                const Move& mv, StepMode mode, Rng& rng);
+
+// Referees (referee.cpp).
+/// Referee::inPenaltyArea: the penalty area of `side`, grown by the ball size on every side.
+bool inPenaltyArea(Side side, Vec2 pos, double ball_size);
+/// TouchRef::kickTaken (accel_r = |kick accel|) and ballTouched (accel_r = 0).
+void touchBall(const Model& model, BallState& ball, int index, double accel_r, StepEvents& ev);
+/// FreeKickRef::kickTaken: a kick or tackle in a set play switches to play_on at once.
+void ballTakenInSetPlay(StepMode& mode, StepEvents& ev);
+/// CatchRef::callCatchFault: ball stopped out of the penalty area, mode Fault.
+void callCatchFault(Side side, BallState& ball, StepMode& mode, StepEvents& ev);
+/// CatchRef::ballCaught after a successful catch by players[index] (referees on).
+void awardCatch(const Model& model, BallState& ball, int index, std::span<PlayerState> players,
+                StepMode& mode, StepEvents& ev);
+/// After the motion: FreeKickRef's clamp, TouchRef (goal, goal kick, corner, kick-in, drop
+/// ball), CatchRef (held ball out of the area). prev_ball = TouchRef::M_prev_ball_pos.
+void runReferees(const Model& model, BallState& ball, std::span<PlayerState> players, Vec2 prev_ball,
+                 StepMode& mode, StepEvents& ev);
 
 /// Player::applyDashEffect with the legs filled from this cycle's command.
 void applyDash(const Model& model, PlayerState& p, const LegDash& left, const LegDash& right,

@@ -18,6 +18,11 @@ bool ballKickable(const Model& model, const BallState& ball, const PlayerState& 
     return (ball.pos - player.pos).squaredNorm() <= ka * ka;
 }
 
+Vec2 heldBallPos(const Model& model, const PlayerState& goalie) {
+    const double gs = model.types[static_cast<std::size_t>(goalie.type_index)].player_size;
+    return goalie.pos + Vec2::polar(gs + model.server.ball_size, goalie.body_rad);
+}
+
 namespace {
 
 struct KickGeometry {
@@ -59,8 +64,7 @@ Vec2 kickAccel(const Model& model, const BallState& ball, const PlayerState& pla
 namespace detail {
 
 void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
-               StepMode mode, Rng& rng, StepEvents& ev) {
-    (void)index;
+               StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
     if (!kickAllowed(mode)) return;              // KICK_FAULT by play mode
     if (!ballKickable(model, ball, p)) return;   // KICK_FAULT, ball out of reach
     const auto& sp = model.server;
@@ -78,6 +82,10 @@ void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, c
     ball.holder = -1;
     ball.accel += accel;
     ev.kicked = true;
+    if (referees) {
+        touchBall(model, ball, index, len(accel), ev);
+        ballTakenInSetPlay(mode, ev);
+    }
 }
 
 }  // namespace detail

@@ -17,6 +17,10 @@ struct BallState {
     Vec2 vel;    ///< m/cycle, post-decay
     Vec2 accel;  ///< m/cycle^2, pending, applied and cleared by the next step
     int holder = -1;  ///< index of the goalie holding the ball (Stadium::M_ball_catcher), -1 none
+    /// index of the player who touched the ball last (TouchRef::M_last_touched), -1 none; the
+    /// referee decides goal kick or corner and which side takes a kick-in by its side. Reset
+    /// when the play mode leaves play_on.
+    int last_touch = -1;
 };
 
 /// Which team a player is on; matters only for the slowness_on_top factors and play modes.

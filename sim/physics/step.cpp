@@ -36,9 +36,9 @@ Legs receive(const Model& model, BallState& ball, std::span<PlayerState> players
                 if (body_free) detail::applyTurn(model, p, c, rng);
                 legs_taken = body_free;
             } else if constexpr (std::is_same_v<T, Kick>) {
-                if (body_free) detail::applyKick(model, ball, i, p, c, mode, rng, ev);
+                if (body_free) detail::applyKick(model, ball, i, p, c, mode, referees, rng, ev);
             } else if constexpr (std::is_same_v<T, Tackle>) {
-                if (body_free) detail::applyTackle(model, ball, players, i, c, mode, rng, ev);
+                if (body_free) detail::applyTackle(model, ball, players, i, c, mode, referees, rng, ev);
                 legs_taken = body_free;
             } else if constexpr (std::is_same_v<T, Catch>) {
                 if (body_free) detail::applyCatch(model, ball, players, i, c, mode, referees, rng, ev);
@@ -85,6 +85,7 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
     assert(!model.types.empty() && "build the Model with withDefaultType/withTypes");
     StepEvents ev;
     StepMode mode = input.mode;
+    const Vec2 prev_ball = input.prev_ball_pos.value_or(ball.pos);
     const std::size_t n = players.size();
     // Between steps the pending angles equal the committed ones (updateAngle); this also makes
     // a state written by hand consistent. The collision flags describe this step only.
@@ -122,21 +123,21 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
             p.accel = {};
         }
     } else {
+        // Stadium::step lets a held ball go in the stopped modes (clearBallCatcher).
+        if (isStopped(mode)) ball.holder = -1;
         // incMovableObjects shuffles the objects first. Objects do not interact inside _inc,
         // so the order only decides which random numbers each one gets; the distribution is
         // the same, and the model keeps index order (ball first) without a shuffle.
         detail::moveBall(model, ball, rng);
         for (auto& p : players) detail::movePlayer(model, p, rng);
-        resolveCollisions(model, ball, players, mode, rng);
+        resolveCollisions(model, ball, players, mode, rng, input.referees ? &ev : nullptr);
         if (ball.holder >= 0 && static_cast<std::size_t>(ball.holder) < n) {
-            // The held ball sits in front of the goalie.
-            const PlayerState& g = players[static_cast<std::size_t>(ball.holder)];
-            const double gs = model.types[static_cast<std::size_t>(g.type_index)].player_size;
-            ball.pos = g.pos + Vec2::polar(gs + model.server.ball_size, g.body_rad);
+            ball.pos = heldBallPos(model, players[static_cast<std::size_t>(ball.holder)]);
         }
     }
-    if (input.referees) clampPlayersIntoField(players);
-    // 4. Stamina and capacities.
+    // 4. The referees (FreeKickRef's clamp, TouchRef, CatchRef), in the server's order.
+    if (input.referees) detail::runReferees(model, ball, players, prev_ball, mode, ev);
+    // 5. Stamina and capacities.
     for (auto& p : players) detail::updateStamina(model, p);
     ev.mode_after = mode;
     return ev;

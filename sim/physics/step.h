@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <span>
+#include <string_view>
 
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
@@ -13,15 +15,28 @@ namespace rc2d::physics {
 /// The play-mode facts the step needs. The full referee is not modelled here. Server modes:
 /// play_on -> PlayOn; before_kick_off -> BeforeKickOff; kick_off_*, kick_in_*, free_kick_*,
 /// corner_kick_*, goal_kick_*, indirect_free_kick_*, drop_ball, goalie_catch_ball_* -> SetPlay;
-/// after_goal_*, offside_*, illegal_defense_*, foul_*, back_pass_*, free_kick_fault_*,
-/// catch_fault_* -> Stopped (time_over: do not step).
+/// after_goal_* (fullstate goal_l / goal_r) -> AfterGoal; catch_fault_*, back_pass_*,
+/// free_kick_fault_* -> Fault; offside_*, illegal_defense_*, foul_* -> Stopped
+/// (time_over: do not step). modeFromName() maps the server's strings.
 enum class StepMode {
     PlayOn,      ///< motion, collisions move the ball, kicks allowed
     BeforeKickOff,  ///< nothing moves, velocities zeroed, kicks fail
     SetPlay,     ///< motion runs; ball-player overlaps push the player only (not play_on)
-    Stopped,     ///< after_goal/offside/foul/back_pass/...: motion as SetPlay, kicks and
-                 ///< tackles have no effect (Player::kick, Player::tackle mode lists)
+    Stopped,     ///< offside/foul/...: motion as SetPlay, kicks and tackles have no effect
+                 ///< (Player::kick, Player::tackle mode lists), a held ball is let go
+                 ///< (Stadium::step clearBallCatcher)
+    AfterGoal,   ///< as Stopped, and every player's own (move) works (Player::move)
+    Fault,       ///< catch_fault/back_pass/free_kick_fault: as Stopped, and FreeKickRef does
+                 ///< not clamp the players into the field (FreeKickRef::analyse returns early)
 };
+
+/// Kicks, tackles and catches have no effect and the ball is not held (Stopped, AfterGoal, Fault).
+inline bool isStopped(StepMode m) {
+    return m == StepMode::Stopped || m == StepMode::AfterGoal || m == StepMode::Fault;
+}
+
+/// The StepMode of a server play-mode string (fullstate pmode / referee message).
+StepMode modeFromName(std::string_view pmode);
 
 /// What one server cycle looks like for the physics: the ball, the players (in the server's
 /// index order l1..l11, r1..r11) and the commands each sent, commands[i] for players[i].
@@ -32,6 +47,9 @@ struct StepInput {
     /// inside the own penalty area into a held ball (free kick). false = server::coach mode
     /// without referees (the bundled noise-free trace): no clamp, a caught ball is not held.
     bool referees = true;
+    /// The ball's position after the previous step (TouchRef::M_prev_ball_pos), for the goal
+    /// line test. Unset: the ball's position at the start of this step (no trainer move).
+    std::optional<Vec2> prev_ball_pos;
 };
 
 /// What happened in the step that a caller may need to change the play mode.
@@ -39,7 +57,12 @@ struct StepEvents {
     int caught_by = -1;    ///< index of the goalie that caught the ball this cycle
     int punched_by = -1;   ///< index of the goalie whose catch failed in its area (ball punched)
     bool kicked = false;   ///< some kick or tackle accelerated the ball
-    StepMode mode_after = StepMode::PlayOn;  ///< SetPlay after a held catch, else input.mode
+    StepMode mode_after = StepMode::PlayOn;  ///< after this step's referee calls, else input.mode
+    /// The referee (StepInput::referees) changed the play mode in this step: a caught ball
+    /// (free kick or catch fault), a goal, a goal kick, corner kick, kick-in or drop ball
+    /// (referee.cpp; see docs/physics.md for what is and is not modelled).
+    bool mode_changed = false;
+    double touch_accel = -1.0;  ///< strongest touch of the ball this cycle (TouchRef), -1 none
 };
 
 /// Advances the world by one rcssserver 19 cycle: applies the commands as the server does on
@@ -56,8 +79,9 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
 /// current positions (midpoint rule, up to 10 passes) and multiplies the velocity of every
 /// object that collided by -0.1. The server also runs it right after every trainer or
 /// before_kick_off (move), so replays call it after such moves. Sets the collision flags.
+/// touches: where the referees' record of who touched the ball goes (none: not recorded).
 void resolveCollisions(const Model& model, BallState& ball, std::span<PlayerState> players,
-                       StepMode mode, Rng& rng);
+                       StepMode mode, Rng& rng, StepEvents* touches = nullptr);
 
 /// FreeKickRef's Stadium::placePlayersInField(): a player outside |x| <= 57.5, |y| <= 39 is
 /// moved to the nearest edge of that box; its velocity is kept.

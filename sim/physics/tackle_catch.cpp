@@ -16,15 +16,6 @@ const params::PlayerType& typeOf(const Model& model, const PlayerState& p) {
     return model.types[static_cast<std::size_t>(p.type_index)];
 }
 
-// Referee::inPenaltyArea: the own penalty area grown by the ball size on every side.
-bool inOwnPenaltyArea(Side side, Vec2 pos, double ball_size) {
-    const double half_len = (kPenaltyAreaLength + 2.0 * ball_size) * 0.5;
-    const double half_wid = (kPenaltyAreaWidth + 2.0 * ball_size) * 0.5;
-    const double cx = side == Side::Left ? -kPitchHalfLength + kPenaltyAreaLength / 2.0
-                                         : kPitchHalfLength - kPenaltyAreaLength / 2.0;
-    return pos.x >= cx - half_len && pos.x <= cx + half_len && pos.y >= -half_wid && pos.y <= half_wid;
-}
-
 // RArea(center (l/2, 0), size (l, w)).inArea for the rotated ball position.
 bool inCatchBox(Vec2 r, double length, double width) {
     return r.x >= 0.0 && r.x <= length && r.y >= -width * 0.5 && r.y <= width * 0.5;
@@ -33,7 +24,7 @@ bool inCatchBox(Vec2 r, double length, double width) {
 }  // namespace
 
 void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                 const Tackle& t, StepMode mode, Rng& rng, StepEvents& ev) {
+                 const Tackle& t, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
     const auto& sp = model.server;
     PlayerState& p = players[static_cast<std::size_t>(index)];
     // Every attempt freezes the body slot for tackle_cycles.
@@ -57,7 +48,7 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
                         std::pow(std::fabs(rel.y) / sp.tackle_width, exponent);
     if (fail >= 1.0) return;                      // TACKLE_FAULT
     if (!rng.bernoulli(1.0 - fail)) return;       // failed attempt
-    if (mode == StepMode::BeforeKickOff || mode == StepMode::Stopped) return;
+    if (mode == StepMode::BeforeKickOff || isStopped(mode)) return;
     if (foul) p.tackle_cycles = 0;
     // v12+ tackle: power from the angle, reduced by the ball's angle in the body frame.
     const double angle = std::clamp(t.dir_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
@@ -73,6 +64,10 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
     ball.holder = -1;
     ball.accel += accel;
     ev.kicked = true;
+    if (referees) {  // FreeKickRef/TouchRef::tackleTaken as kickTaken
+        touchBall(model, ball, index, len(accel), ev);
+        ballTakenInSetPlay(mode, ev);
+    }
 }
 
 void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
@@ -106,21 +101,25 @@ void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> play
         p.pending_body_rad = heading(to_ball);
         p.vel = {};
         ev.caught_by = index;
-        // Stadium::ballCaught runs the collision check at once (still play_on).
-        resolveCollisions(model, ball, players, mode, rng);
-        if (referees && inOwnPenaltyArea(p.side, ball.pos, sp.ball_size)) {
-            // CatchRef awards the goalie's free kick: placeBall (vel = accel = 0), held ball.
-            ball.vel = {};
-            ball.accel = {};
-            ball.holder = index;
-            mode = StepMode::SetPlay;
+        // Stadium::ballCaught runs the collision check at once (still play_on), then the
+        // referees: the catcher touched the ball; CatchRef gives a free kick with the ball
+        // held, or a catch fault outside the own penalty area (ball stopped, no ball held).
+        resolveCollisions(model, ball, players, mode, rng, referees ? &ev : nullptr);
+        if (referees) {
+            touchBall(model, ball, index, 0.0, ev);
+            awardCatch(model, ball, index, players, mode, ev);
         }
-        // Outside the area the referee calls catch_fault (a restart not modelled here).
     } else {
         // Probabilistic failure: the ball's velocity along the catch axis is reversed.
         const Vec2 v = reflectAlong(ball.vel, catch_angle);
         ball.accel += v - ball.vel;
         ev.punched_by = index;
+        if (referees) {
+            // Stadium::ballPunched: a touch; CatchRef::ballPunched calls a catch fault outside
+            // the own penalty area (placeBall drops the punch).
+            touchBall(model, ball, index, 0.0, ev);
+            if (!inPenaltyArea(p.side, ball.pos, sp.ball_size)) callCatchFault(p.side, ball, mode, ev);
+        }
     }
 }
 
@@ -129,7 +128,7 @@ bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> playe
     const auto& sp = model.server;
     PlayerState& p = players[static_cast<std::size_t>(index)];
     const double s = p.side == Side::Left ? 1.0 : -1.0;  // the right team's move is mirrored
-    if (mode == StepMode::BeforeKickOff) {
+    if (mode == StepMode::BeforeKickOff || mode == StepMode::AfterGoal) {
         p.pos = {mv.x * s, mv.y * s};
         resolveCollisions(model, ball, players, mode, rng);
         return true;

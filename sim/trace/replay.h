@@ -47,6 +47,9 @@ struct QuantityStats {
 struct ReplayReport {
     std::array<QuantityStats, kQuantityCount> stats{};
     int records = 0;
+    /// Records that exceed the fixed tolerance but stay within the print-sensitivity bound
+    /// (replayTrace: the step replayed with each printed input moved by its rounding).
+    int within_print_sensitivity = 0;
     bool ok() const {
         for (const auto& s : stats) {
             if (s.violations > 0) return false;
@@ -70,6 +73,10 @@ struct PreparedStep {
 class Replayer {
 public:
     Replayer(const physics::Model& model, bool referees, std::uint64_t seed);
+    /// A copy of other's carried state that steps with another model (same types, e.g. one
+    /// type parameter moved by its print rounding).
+    Replayer(const Replayer& other, const physics::Model& model) : Replayer(other) { model_ = &model; }
+    Replayer(const Replayer&) = default;
 
     /// State and step input for record r (uses the carried hidden state).
     PreparedStep prepare(const Record& r);
@@ -80,7 +87,7 @@ private:
     static std::vector<physics::PlayerState> gather(const PreparedStep& s);
     static void scatter(const std::vector<physics::PlayerState>& all, PreparedStep& s);
 
-    const physics::Model& model_;
+    const physics::Model* model_;
     bool referees_;
     physics::Rng rng_;
     bool have_prev_ = false;
@@ -88,12 +95,19 @@ private:
     int prev_after_cycle_ = 0;
     physics::BallState prev_ball_;
     physics::PlayerState prev_player_;
+    physics::BallState prev_after_ball_;
 };
 
 /// The comparison of one prediction with a record's `after`, added into report.
 void compareRecord(const Record& r, const PreparedStep& predicted, ReplayReport& report);
 
-/// Replays every record of a trace (noise as the model says) and compares.
+/// Replays every record of a trace (noise as the model says) and compares. A record that
+/// misses the fixed tolerance is replayed again with each printed input of `before` moved by
+/// half a unit of its 6th significant digit, both ways; the sum over the inputs of how far each
+/// compared value moved is added to its tolerance (first-order print sensitivity: kicks and
+/// tackles amplify the rounding of the relative ball position, a post reflection that of the
+/// contact point, an exhausted dash that of the printed stamina). Counted in
+/// ReplayReport::within_print_sensitivity.
 ReplayReport replayTrace(const Trace& trace, const physics::Model& model, std::uint64_t seed);
 
 }  // namespace rc2d::trace
