@@ -48,17 +48,23 @@ inline Vec2 polarNoise(double max_r, Rng& rng) {
     return Vec2::polar(r, rng.uniform(-std::numbers::pi, std::numbers::pi));
 }
 
+/// Which referee work a step does (StepInput::referees, StepInput::restarts).
+enum class RefLevel { Off, Clamp, Full };
+inline RefLevel refLevel(const StepInput& in) {
+    return !in.referees ? RefLevel::Off : in.restarts ? RefLevel::Full : RefLevel::Clamp;
+}
+
 inline bool kickAllowed(StepMode m) { return m == StepMode::PlayOn || m == StepMode::SetPlay; }
 
 // Command application on receipt (player.cpp).
 void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng);
 void applyTurnNeck(const Model& model, PlayerState& p, double moment_deg);
 void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
-               StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
+               StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev);
 void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                 const Tackle& t, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
+                 const Tackle& t, StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev);
 void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev);
+                const Catch& c, StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev);
 /// Player::move; true if the move was applied (it then fills the leg slots).
 bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
                const Move& mv, StepMode mode, Rng& rng);

@@ -24,7 +24,7 @@ enum class Legs : std::uint8_t { None, FromBody, FromExtra };
 // Receipt of one player's commands. The body slot is busy during a tackle freeze; the
 // bipedal dash only checks the legs, which are free every cycle (fact sheet Q1).
 Legs receive(const Model& model, BallState& ball, std::span<PlayerState> players, int i,
-             const PlayerCommands& cmd, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+             const PlayerCommands& cmd, StepMode& mode, detail::RefLevel refs, Rng& rng, StepEvents& ev) {
     PlayerState& p = players[static_cast<std::size_t>(i)];
     const bool body_free = p.tackle_cycles == 0;
     bool legs_taken = false;  // turn, tackle, dash and an applied move fill the legs
@@ -36,12 +36,12 @@ Legs receive(const Model& model, BallState& ball, std::span<PlayerState> players
                 if (body_free) detail::applyTurn(model, p, c, rng);
                 legs_taken = body_free;
             } else if constexpr (std::is_same_v<T, Kick>) {
-                if (body_free) detail::applyKick(model, ball, i, p, c, mode, referees, rng, ev);
+                if (body_free) detail::applyKick(model, ball, i, p, c, mode, refs, rng, ev);
             } else if constexpr (std::is_same_v<T, Tackle>) {
-                if (body_free) detail::applyTackle(model, ball, players, i, c, mode, referees, rng, ev);
+                if (body_free) detail::applyTackle(model, ball, players, i, c, mode, refs, rng, ev);
                 legs_taken = body_free;
             } else if constexpr (std::is_same_v<T, Catch>) {
-                if (body_free) detail::applyCatch(model, ball, players, i, c, mode, referees, rng, ev);
+                if (body_free) detail::applyCatch(model, ball, players, i, c, mode, refs, rng, ev);
             } else if constexpr (std::is_same_v<T, Move>) {
                 if (body_free) legs_taken = detail::applyMove(model, ball, players, i, c, mode, rng);
             } else if constexpr (std::is_same_v<T, Dash>) {
@@ -86,6 +86,7 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
     StepEvents ev;
     StepMode mode = input.mode;
     const Vec2 prev_ball = input.prev_ball_pos.value_or(ball.pos);
+    const detail::RefLevel refs = detail::refLevel(input);
     const std::size_t n = players.size();
     // Between steps the pending angles equal the committed ones (updateAngle); this also makes
     // a state written by hand consistent. The collision flags describe this step only.
@@ -101,7 +102,7 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
     if (n > kInline) legs_heap.resize(n);
     Legs* legs = n > kInline ? legs_heap.data() : legs_inline.data();
     for (std::size_t i = 0; i < n; ++i) {
-        legs[i] = receive(model, ball, players, static_cast<int>(i), commands[i], mode, input.referees, rng, ev);
+        legs[i] = receive(model, ball, players, static_cast<int>(i), commands[i], mode, refs, rng, ev);
     }
     // 2. applyLegsEffect then resetCommandFlags, in index order.
     for (std::size_t i = 0; i < n; ++i) {
@@ -130,13 +131,17 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
         // the same, and the model keeps index order (ball first) without a shuffle.
         detail::moveBall(model, ball, rng);
         for (auto& p : players) detail::movePlayer(model, p, rng);
-        resolveCollisions(model, ball, players, mode, rng, input.referees ? &ev : nullptr);
+        resolveCollisions(model, ball, players, mode, rng, refs == detail::RefLevel::Full ? &ev : nullptr);
         if (ball.holder >= 0 && static_cast<std::size_t>(ball.holder) < n) {
             ball.pos = heldBallPos(model, players[static_cast<std::size_t>(ball.holder)]);
         }
     }
     // 4. The referees (FreeKickRef's clamp, TouchRef, CatchRef), in the server's order.
-    if (input.referees) detail::runReferees(model, ball, players, prev_ball, mode, ev);
+    if (refs == detail::RefLevel::Full) {
+        detail::runReferees(model, ball, players, prev_ball, mode, ev);
+    } else if (refs == detail::RefLevel::Clamp) {
+        clampPlayersIntoField(players);
+    }
     // 5. Stamina and capacities.
     for (auto& p : players) detail::updateStamina(model, p);
     ev.mode_after = mode;

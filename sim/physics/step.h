@@ -50,6 +50,11 @@ struct StepInput {
     /// The ball's position after the previous step (TouchRef::M_prev_ball_pos), for the goal
     /// line test. Unset: the ball's position at the start of this step (no trainer move).
     std::optional<Vec2> prev_ball_pos;
+    /// With referees: also the restarts that move the ball or change the play mode (goal,
+    /// goal kick, corner, kick-in, drop ball, catch fault, a set play turned into play_on by
+    /// its kick; referee.cpp). Off by default, so planners that roll the ball on see it keep
+    /// rolling past the lines; the trace replay turns it on for traces with referees.
+    bool restarts = false;
 };
 
 /// What happened in the step that a caller may need to change the play mode.

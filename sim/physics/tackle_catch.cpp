@@ -24,7 +24,7 @@ bool inCatchBox(Vec2 r, double length, double width) {
 }  // namespace
 
 void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                 const Tackle& t, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+                 const Tackle& t, StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev) {
     const auto& sp = model.server;
     PlayerState& p = players[static_cast<std::size_t>(index)];
     // Every attempt freezes the body slot for tackle_cycles.
@@ -64,14 +64,14 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
     ball.holder = -1;
     ball.accel += accel;
     ev.kicked = true;
-    if (referees) {  // FreeKickRef/TouchRef::tackleTaken as kickTaken
+    if (refs == RefLevel::Full) {  // FreeKickRef/TouchRef::tackleTaken as kickTaken
         touchBall(model, ball, index, len(accel), ev);
         ballTakenInSetPlay(mode, ev);
     }
 }
 
 void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> players, int index,
-                const Catch& c, StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+                const Catch& c, StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev) {
     const auto& sp = model.server;
     PlayerState& p = players[static_cast<std::size_t>(index)];
     if (!p.goalie || p.catch_ban > 0 || mode != StepMode::PlayOn) return;  // CATCH_FAULT
@@ -104,17 +104,23 @@ void applyCatch(const Model& model, BallState& ball, std::span<PlayerState> play
         // Stadium::ballCaught runs the collision check at once (still play_on), then the
         // referees: the catcher touched the ball; CatchRef gives a free kick with the ball
         // held, or a catch fault outside the own penalty area (ball stopped, no ball held).
-        resolveCollisions(model, ball, players, mode, rng, referees ? &ev : nullptr);
-        if (referees) {
+        resolveCollisions(model, ball, players, mode, rng, refs == RefLevel::Full ? &ev : nullptr);
+        if (refs == RefLevel::Full) {
             touchBall(model, ball, index, 0.0, ev);
             awardCatch(model, ball, index, players, mode, ev);
+        } else if (refs == RefLevel::Clamp && inPenaltyArea(p.side, ball.pos, sp.ball_size)) {
+            // Without the restarts: only the held ball of a catch inside the own area.
+            ball.vel = {};
+            ball.accel = {};
+            ball.holder = index;
+            mode = StepMode::SetPlay;
         }
     } else {
         // Probabilistic failure: the ball's velocity along the catch axis is reversed.
         const Vec2 v = reflectAlong(ball.vel, catch_angle);
         ball.accel += v - ball.vel;
         ev.punched_by = index;
-        if (referees) {
+        if (refs == RefLevel::Full) {
             // Stadium::ballPunched: a touch; CatchRef::ballPunched calls a catch fault outside
             // the own penalty area (placeBall drops the punch).
             touchBall(model, ball, index, 0.0, ev);

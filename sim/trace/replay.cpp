@@ -74,6 +74,7 @@ PreparedStep Replayer::prepare(const Record& r) {
     s.ball = toBallState(r.before.ball);
     s.player = toPlayerState(r.before.player, r.goalie, r.left_side);
     s.input.referees = referees_;
+    s.input.restarts = referees_;
     s.input.mode = physics::StepMode::PlayOn;
     if (have_prev_) {
         // Hidden state that fullstate does not print; a trainer ball move frees a held ball.
