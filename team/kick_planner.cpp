@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
+
 namespace rc2d::team {
 namespace {
 
@@ -59,8 +61,7 @@ double KickPlanner::kickRate(const SelfView& self, const BallView& ball) const {
     const double dist_ball =
         std::max(0.0, rel.norm() - t.player_size - model.server.ball_size);
     // Player::kick (model §5.1).
-    const double f = 1.0 - 0.25 * dir_diff / geom::kPi - 0.25 * dist_ball / t.kickable_margin;
-    return t.kick_power_rate * std::max(0.0, f);
+    return std::max(0.0, params::kickPowerRate(t, dir_diff, dist_ball));
 }
 
 double KickPlanner::maxSpeedTowards(const SelfView& self, const BallView& ball,

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
+
 namespace rc2d::team {
 namespace {
 
@@ -22,7 +24,7 @@ physics::Turn turnTowards(const physics::Model& m, const SelfView& self, double 
     const double diff = geom::normalizeRad(dir_rad - self.body_rad);
     // Player::turn: the body turns by moment / (1 + inertia_moment * |v|); the velocity
     // reported is post-decay, and the turn happens in the next step with that velocity.
-    const double moment = geom::radToDeg(diff) * (1.0 + t.inertia_moment * self.vel.norm());
+    const double moment = params::turnMomentFor(t, self.vel.norm(), geom::radToDeg(diff));
     return physics::Turn{std::clamp(moment, m.server.minmoment, m.server.maxmoment)};
 }
 
@@ -38,7 +40,7 @@ physics::BodyCommand goTo(const physics::Model& m, const SelfView& self, Vec2 ta
     const double allowed = std::max(geom::degToRad(12.0), std::atan2(tolerance, dist));
     if (std::abs(diff) > allowed) return turnTowards(m, self, to.angleRad());
     // Do not overshoot a near target: one dash moves at most power * dpr * effort.
-    const double accel_full = m.server.max_dash_power * t.dash_power_rate * self.effort;
+    const double accel_full = params::dashPowerAccel(t, m.server.max_dash_power, self.effort);
     double p = power;
     if (accel_full > 0.0 && dist < accel_full) p = std::max(20.0, power * dist / accel_full);
     return physics::Dash{std::clamp(p, 0.0, m.server.max_dash_power), 0.0};

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
+
 namespace rc2d::team {
 namespace {
 
@@ -31,8 +33,7 @@ ReachModel::ReachModel(const physics::Model& model)
         const auto d = params::deriveType(sp, t);
         std::vector<double> dist(kMaxCycles + 1, 0.0);
         // Player::dash + MPObject::_inc: v += a (clamped to speed max), pos += v, v *= decay.
-        const double accel = std::min(sp.max_dash_power * t.dash_power_rate * t.effort_max,
-                                      sp.player_accel_max);
+        const double accel = params::maxDashAccel(sp, t, t.effort_max);
         double v = 0.0, x = 0.0;
         for (int n = 1; n <= kMaxCycles; ++n) {
             v = std::min(v + accel, t.player_speed_max);
@@ -43,7 +44,7 @@ ReachModel::ReachModel(const physics::Model& model)
         dash_dist_.push_back(std::move(dist));
         kickable_.push_back(d.kickable_area);
         decay_.push_back(t.player_decay);
-        inertia_.push_back(t.inertia_moment);
+        types_.push_back(t);
     }
 }
 
@@ -64,7 +65,7 @@ double ReachModel::reachRadius(const Mover& m) const {
 namespace {
 
 // Whether mover m can be within tol of target after n cycles (turns first, then dashes).
-bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, double inertia,
+bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, const params::PlayerType& type,
               Vec2 target, double tol, int n) {
     // Drift of the current velocity over n cycles.
     const double drift = (1.0 - std::pow(decay, n)) / (1.0 - decay);
@@ -78,8 +79,8 @@ bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, double
             const double diff = std::abs(geom::normalizeRad(to.angleRad() - *m.body_rad));
             const double free = kFreeAngleRad + std::atan2(tol, to.norm());
             if (diff > free) {
-                // Player::turn: actual moment = moment / (1 + inertia * speed).
-                const double max_turn = geom::kPi / (1.0 + inertia * m.vel.norm());
+                // Player::turn: the largest turn at this speed.
+                const double max_turn = params::turnAngle(type, m.vel.norm(), geom::kPi);
                 turns = diff - free <= max_turn ? 1 : 2;
             }
         } else {
@@ -95,7 +96,7 @@ bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, double
 int ReachModel::cyclesToPoint(const Mover& m, Vec2 target, double tolerance) const {
     const int ti = typeIndex(m.type_index);
     for (int n = 0; n <= kMaxCycles; ++n) {
-        if (canReach(*this, m, ti, decay_[ti], inertia_[ti], target, tolerance, n)) return n;
+        if (canReach(*this, m, ti, decay_[ti], types_[ti], target, tolerance, n)) return n;
     }
     return kMaxCycles + 1;
 }
@@ -108,7 +109,7 @@ std::optional<int> ReachModel::cyclesToBall(const Mover& m, const BallPath& ball
     for (int t = 0; t <= horizon; ++t) {
         const Vec2 b = ball.at(t, ball_decay_);
         if (outOfPitch(b)) return std::nullopt;
-        if (canReach(*this, m, ti, decay_[ti], inertia_[ti], b, r, t)) return t;
+        if (canReach(*this, m, ti, decay_[ti], types_[ti], b, r, t)) return t;
     }
     return std::nullopt;
 }

@@ -61,7 +61,7 @@ private:
     std::vector<std::vector<double>> dash_dist_;  ///< [type][n]
     std::vector<double> kickable_;                ///< [type]
     std::vector<double> decay_;                   ///< [type]
-    std::vector<double> inertia_;                 ///< [type]
+    std::vector<params::PlayerType> types_;       ///< [type]
 };
 
 }  // namespace rc2d::team

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
+#include "sim/params/formulas.h"
 #include "sim/params/param_table.h"
 
 namespace rc2d::params {
@@ -32,17 +34,20 @@ PlayerType PlayerType::defaultType(const ServerParams& sp) {
     return t;
 }
 
+double kickPowerRate(const PlayerType& type, double dir_diff_rad, double dist_ball) {
+    return type.kick_power_rate *
+           (1.0 - 0.25 * dir_diff_rad / std::numbers::pi - 0.25 * dist_ball / type.kickable_margin);
+}
+
 DerivedType deriveType(const ServerParams& sp, const PlayerType& type) {
     DerivedType d;
-    d.kickable_area = type.player_size + type.kickable_margin + sp.ball_size;
-    d.max_accel_per_dash =
-        std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
+    d.kickable_area = kickableArea(sp, type);
+    d.max_accel_per_dash = maxDashAccel(sp, type, type.effort_max);
     // Terminal displacement per cycle while dashing: v = a + decay*v  =>  v = a/(1-decay); the
     // server clamps the speed after the acceleration (MPObject::_inc), so cap at speed_max.
     // HeteroPlayer::HeteroPlayer accepts a type only if this value lies in
     // (player_speed_max_min - EPS, player_speed_max + EPS); it uses maxpower, not max_dash_power.
-    d.speed_max_reached =
-        sp.maxpower * type.dash_power_rate * type.effort_max / (1.0 - type.player_decay);
+    d.speed_max_reached = dashPowerAccel(type, sp.maxpower, type.effort_max) / (1.0 - type.player_decay);
     d.real_speed_max = std::min(type.player_speed_max, d.speed_max_reached);
     d.catchable_area_l_max = sp.catchable_area_l * type.catchable_area_l_stretch;
     d.catchable_area_l_min = sp.catchable_area_l * (2.0 - type.catchable_area_l_stretch);

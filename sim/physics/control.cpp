@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
 
 namespace rc2d::physics {
@@ -22,8 +23,7 @@ double turnMomentDegFor(const Model& model, const PlayerState& self, double delt
 
 double maxDashAccel(const Model& model, const PlayerState& self) {
     const auto& t = model.types.at(static_cast<std::size_t>(self.type_index));
-    const double a = model.server.max_dash_power * t.dash_power_rate * t.effort_max;
-    return std::min(a, model.server.player_accel_max);
+    return params::maxDashAccel(model.server, t, t.effort_max);
 }
 
 }  // namespace rc2d::physics

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
 #include "sim/physics/internal.h"
 
@@ -43,8 +44,8 @@ Vec2 legAccel(const Model& model, const PlayerState& p, const LegDash& leg, doub
     const auto& sp = model.server;
     const double raw = leg.power < 0.0 ? -consumed : consumed * 2.0;
     const double power = std::clamp(raw, sp.min_dash_power, sp.max_dash_power);
-    const double dpr = model.types[static_cast<std::size_t>(p.type_index)].dash_power_rate;
-    double mag = std::fabs(p.effort * power * dashDirRate(sp, leg.dir_deg) * dpr);
+    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    double mag = std::fabs(params::dashAccelMagnitude(type, p.effort, power, dashDirRate(sp, leg.dir_deg)));
     if (p.pos.y < 0.0) mag /= slownessFactor(model, p);
     Vec2 a = Vec2::polar(mag, detail::normAngle(p.body_rad + leg.dir_deg * kDeg2Rad));
     if (power < 0.0) a = -a;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
 #include "sim/physics/internal.h"
 
@@ -40,9 +41,7 @@ KickGeometry kickGeometry(const Model& model, const BallState& ball, const Playe
 }
 
 double powerRate(const Model& model, const PlayerState& p, const KickGeometry& g) {
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
-    return type.kick_power_rate *
-           (1.0 - 0.25 * g.dir_diff / std::numbers::pi - 0.25 * g.dist_ball / type.kickable_margin);
+    return params::kickPowerRate(model.types[static_cast<std::size_t>(p.type_index)], g.dir_diff, g.dist_ball);
 }
 
 }  // namespace
@@ -64,7 +63,7 @@ Vec2 kickAccel(const Model& model, const BallState& ball, const PlayerState& pla
 namespace detail {
 
 void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, const Kick& k,
-               StepMode& mode, bool referees, Rng& rng, StepEvents& ev) {
+               StepMode& mode, RefLevel refs, Rng& rng, StepEvents& ev) {
     if (!kickAllowed(mode)) return;              // KICK_FAULT by play mode
     if (!ballKickable(model, ball, p)) return;   // KICK_FAULT, ball out of reach
     const auto& sp = model.server;
@@ -82,7 +81,7 @@ void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, c
     ball.holder = -1;
     ball.accel += accel;
     ev.kicked = true;
-    if (referees) {
+    if (refs == RefLevel::Full) {
         touchBall(model, ball, index, len(accel), ev);
         ballTakenInSetPlay(mode, ev);
     }

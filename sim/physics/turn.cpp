@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
 #include "sim/physics/internal.h"
 
@@ -31,7 +32,7 @@ double turnDeltaRad(const Model& model, const PlayerState& player, double moment
     const auto& sp = model.server;
     const double m = std::clamp(moment_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
     const auto& type = model.types[static_cast<std::size_t>(player.type_index)];
-    return m / (1.0 + type.inertia_moment * detail::len(player.vel));
+    return params::turnAngle(type, detail::len(player.vel), m);
 }
 
 namespace detail {
@@ -43,7 +44,7 @@ void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng) {
     const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
     // Same operation order as Player::turn: (1 + noise) * moment / (1 + I |v|).
     p.pending_body_rad =
-        normAngle(p.body_rad + (1.0 + rng.uniform(-r, r)) * m / (1.0 + type.inertia_moment * detail::len(p.vel)));
+        normAngle(p.body_rad + params::turnAngle(type, detail::len(p.vel), (1.0 + rng.uniform(-r, r)) * m));
 }
 
 void applyTurnNeck(const Model& model, PlayerState& p, double moment_deg) {

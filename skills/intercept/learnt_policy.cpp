@@ -11,6 +11,7 @@
 #include "valuefn/value_file.h"
 #include "skills/intercept/intercept_factory.h"
 #include "sim/physics/control.h"
+#include "sim/params/formulas.h"
 
 namespace rc2d::skills {
 
@@ -56,7 +57,7 @@ void buildLearntActions(const ph::Model& model, const SimState& s,
     // Player::turn: achieved turn = moment / (1 + inertia_moment * |v|), moment clamped to
     // [minmoment, maxmoment]. Ask for whole multiples of turn_step_deg of achieved turn.
     const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
-    const double damp = 1.0 + type.inertia_moment * self.vel.norm();
+    const double damp = params::turnDivisor(type, self.vel.norm());
     const double max_turn = model.server.maxmoment / damp;
     const double step = std::max(0.5, cfg.turn_step_deg);
     for (int side : {1, -1}) {
