@@ -21,6 +21,7 @@
 #include "rig/result_json.h"
 #include "rig/server_config.h"
 #include "rig/trainer_link.h"
+#include "sim/params/formulas.h"
 
 namespace rc2d::rig {
 
@@ -237,7 +238,7 @@ void Session::applyType(int type) {
     else if (type != 0) log_.warn("no (player_type (id {})) received; using type 0's values", type);
     current_type_ = type;
     player_decay_ = pt.player_decay;
-    kickable_area_ = pt.player_size + pt.kickable_margin + sp.ball_size;
+    kickable_area_ = params::kickableArea(sp, pt);
 }
 
 void Session::setUpType() {
