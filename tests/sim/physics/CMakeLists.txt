@@ -5,7 +5,7 @@ rc2d_test(test_physics_golden LABEL golden SOURCES golden_test.cpp noisy_ks_test
 rc2d_test(test_physics_golden_classes LABEL golden SOURCES golden_classes_test.cpp
           LIBS rc2d::physics rc2d::trace)
 # The same check on a trace captured now from a real rcssserver 19 (scripts/fidelity_check.sh
-# on a fresh seed); skipped (exit 77) without a server. About 2 minutes, so not in the
+# on a fresh seed); skipped (exit 77) without a server. About 50 s (more with FIDELITY_CASES), so not in the
 # default ./scripts/test.sh run: ctest -L golden_server.
 add_test(NAME fidelity_check_fresh_seed
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/fidelity_check_fresh.sh)
