@@ -20,6 +20,8 @@
 #   -R NAME       the opponent's team name (default: from its directory, e.g. helios-base)
 #   -H SECONDS    half_time (default 300 = a full 6000-cycle match)
 #   -T SECONDS    wall-clock limit per match, after which it is stopped (default 1800)
+#   -e "FLAGS"    extra flags for our players (passed to OUR_START_SH after --, e.g.
+#                 "--log-level debug")
 # No extra time and no penalty shoot-out. The server comes from $RCSSSERVER or PATH. Every
 # process the script starts (server and both teams, each in its own process group) is stopped
 # when a match ends, on Ctrl-C and on any exit.
@@ -35,8 +37,9 @@ ours="$here/start_team.sh"
 oname=""
 half=300
 limit=1800
-usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
-while getopts "n:r:s:o:p:l:R:H:T:h" opt; do
+extra=""
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+while getopts "n:r:s:o:p:l:R:H:T:e:h" opt; do
   case "$opt" in
     n) n="$OPTARG" ;;
     r) opp="$OPTARG" ;;
@@ -47,6 +50,7 @@ while getopts "n:r:s:o:p:l:R:H:T:h" opt; do
     R) oname="$OPTARG" ;;
     H) half="$OPTARG" ;;
     T) limit="$OPTARG" ;;
+    e) extra="$OPTARG" ;;
     *) usage ;;
   esac
 done
@@ -132,13 +136,13 @@ play_match() {  # index
   kill -0 "$spid" 2>/dev/null || { echo "series.sh: the server did not start (see $m/server.log)" >&2; return 1; }
   local first second
   if [[ $lname == "$our_name" ]]; then
-    start_group "$m/ours.log" "$m" env RC2D_TEAM_STATS="$m/stats" "$ours" -h 127.0.0.1 -p "$port" -t "$our_name" -l "$m/ours"
+    start_group "$m/ours.log" "$m" env RC2D_TEAM_STATS="$m/stats" "$ours" -h 127.0.0.1 -p "$port" -t "$our_name" -l "$m/ours" ${extra:+-- $extra}
     sleep 2
     start_group "$m/opponent.log" "$(dirname "$opp")" "$opp" -h 127.0.0.1 -p "$port" -t "$oname"
   else
     start_group "$m/opponent.log" "$(dirname "$opp")" "$opp" -h 127.0.0.1 -p "$port" -t "$oname"
     sleep 2
-    start_group "$m/ours.log" "$m" env RC2D_TEAM_STATS="$m/stats" "$ours" -h 127.0.0.1 -p "$port" -t "$our_name" -l "$m/ours"
+    start_group "$m/ours.log" "$m" env RC2D_TEAM_STATS="$m/stats" "$ours" -h 127.0.0.1 -p "$port" -t "$our_name" -l "$m/ours" ${extra:+-- $extra}
   fi
   local t0=$SECONDS timed_out=0
   while kill -0 "$spid" 2>/dev/null; do
