@@ -30,6 +30,7 @@ find_package(ZLIB REQUIRED)
 
 include(cmake/Rc2dWarnings.cmake)
 include(cmake/Rc2dLayer.cmake)
+include(cmake/Rc2dEmbedFormation.cmake)
 
 # The layers, leaf first (see docs/architecture.md for who may use whom).
 add_subdirectory(sim)

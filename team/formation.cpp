@@ -7,55 +7,33 @@
 
 #include <toml++/toml.h>
 
+#include "team/formation_default.h"
+
 namespace rc2d::team {
 namespace {
 
-Role makeRole(RoleKind k, Vec2 home, Vec2 kickoff, Vec2 att, double min_x, double max_x) {
-    Role r;
-    r.kind = k;
-    r.home = home;
-    r.kickoff = kickoff;
-    r.attraction = att;
-    r.min_x = min_x;
-    r.max_x = max_x;
-    return r;
+std::string roleErr(int idx, const std::string& what) {
+    return "role " + std::to_string(idx + 1) + ": " + what;
 }
 
-std::variant<Vec2, std::string> readVec(const toml::table& t, std::string_view key, int idx) {
-    const auto* arr = t[key].as_array();
-    if (!arr || arr->size() != 2) {
-        return "role " + std::to_string(idx + 1) + ": '" + std::string(key) +
-               "' must be an array of two numbers";
-    }
+std::variant<Vec2, std::string> readVec(const toml::node* n, const std::string& where) {
+    const auto* arr = n ? n->as_array() : nullptr;
+    if (!arr || arr->size() != 2) return where + " must be an array of two numbers";
     const auto x = (*arr)[0].value<double>();
     const auto y = (*arr)[1].value<double>();
-    if (!x || !y) {
-        return "role " + std::to_string(idx + 1) + ": '" + std::string(key) +
-               "' must hold numbers";
-    }
+    if (!x || !y) return where + " must hold numbers";
     return Vec2{*x, *y};
 }
 
 }  // namespace
 
-Formation Formation::defaultFormation() {
-    // Keep in step with config/formation.toml (a unit test compares the two).
-    Formation f;
-    f.name_ = "433";
-    using K = RoleKind;
-    f.roles_ = {
-        makeRole(K::Goalie, {-50, 0}, {-50, 0}, {0.05, 0.1}, -52, -42),
-        makeRole(K::Defender, {-24, -18}, {-22, -20}, {0.5, 0.3}, -47, 12),
-        makeRole(K::Defender, {-27, -6}, {-24, -6}, {0.5, 0.2}, -48, 5),
-        makeRole(K::Defender, {-27, 6}, {-24, 6}, {0.5, 0.2}, -48, 5),
-        makeRole(K::Defender, {-24, 18}, {-22, 20}, {0.5, 0.3}, -47, 12),
-        makeRole(K::Midfielder, {-13, 0}, {-13, 0}, {0.55, 0.35}, -42, 25),
-        makeRole(K::Midfielder, {-5, -14}, {-10, -12}, {0.6, 0.4}, -36, 35),
-        makeRole(K::Midfielder, {-5, 14}, {-10, 12}, {0.6, 0.4}, -36, 35),
-        makeRole(K::Forward, {8, -20}, {-2, -18}, {0.6, 0.35}, -20, 48),
-        makeRole(K::Forward, {10, 0}, {-0.4, 0}, {0.6, 0.3}, -15, 48),
-        makeRole(K::Forward, {8, 20}, {-2, 18}, {0.6, 0.35}, -20, 48),
-    };
+const Formation& Formation::defaultFormation() {
+    // Parsed once from the compiled-in copy of config/formation.toml (it is valid: a unit test
+    // loads it).
+    static const Formation f = [] {
+        auto r = fromToml(kDefaultFormationToml);
+        return std::get<Formation>(std::move(r));
+    }();
     return f;
 }
 
@@ -71,32 +49,70 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
     }
     Formation f;
     f.name_ = doc["name"].value_or<std::string>("unnamed");
+    const bool mirror = doc["mirror"].value_or(false);
     const auto* roles = doc["role"].as_array();
     if (!roles || roles->size() != 11) return std::string("formation: need exactly 11 [[role]]");
     for (int i = 0; i < 11; ++i) {
         const auto* t = (*roles)[static_cast<size_t>(i)].as_table();
-        if (!t) return "role " + std::to_string(i + 1) + ": not a table";
+        if (!t) return roleErr(i, "not a table");
         Role r;
         const std::string kind = (*t)["kind"].value_or<std::string>("");
         if (kind == "goalie") r.kind = RoleKind::Goalie;
         else if (kind == "defender") r.kind = RoleKind::Defender;
         else if (kind == "midfielder") r.kind = RoleKind::Midfielder;
         else if (kind == "forward") r.kind = RoleKind::Forward;
-        else return "role " + std::to_string(i + 1) + ": unknown kind '" + kind + "'";
-        for (auto [key, dst] : {std::pair<std::string_view, Vec2*>{"home", &r.home},
-                                {"kickoff", &r.kickoff},
-                                {"attraction", &r.attraction}}) {
-            auto v = readVec(*t, key, i);
-            if (auto* err = std::get_if<std::string>(&v)) return *err;
-            *dst = std::get<Vec2>(v);
-        }
-        r.min_x = (*t)["min_x"].value_or(-52.5);
-        r.max_x = (*t)["max_x"].value_or(52.5);
-        if (r.min_x > r.max_x) return "role " + std::to_string(i + 1) + ": min_x > max_x";
-        if (r.kickoff.x > 0.0) return "role " + std::to_string(i + 1) + ": kickoff x > 0";
+        else return roleErr(i, "unknown kind '" + kind + "'");
+        r.pair = (*t)["pair"].value_or(i + 1);
+        if (r.pair < 1 || r.pair > 11) return roleErr(i, "pair must be a unum 1..11");
+        auto k = readVec((*t)["kickoff"].node(), roleErr(i, "'kickoff'"));
+        if (auto* err = std::get_if<std::string>(&k)) return *err;
+        r.kickoff = std::get<Vec2>(k);
+        if (r.kickoff.x > 0.0) return roleErr(i, "kickoff x > 0");
         f.roles_[static_cast<size_t>(i)] = r;
     }
     if (f.roles_[0].kind != RoleKind::Goalie) return std::string("role 1 must be the goalie");
+    for (int i = 0; i < 11; ++i) {
+        const int p = f.roles_[static_cast<size_t>(i)].pair;
+        if (f.roles_[static_cast<size_t>(p - 1)].pair != i + 1) {
+            return roleErr(i, "pair " + std::to_string(p) + " does not pair back");
+        }
+    }
+    const auto* samples = doc["sample"].as_array();
+    if (!samples || samples->size() < 3) return std::string("formation: need at least 3 [[sample]]");
+    for (size_t s = 0; s < samples->size(); ++s) {
+        const std::string where = "sample " + std::to_string(s + 1);
+        const auto* t = (*samples)[s].as_table();
+        if (!t) return where + ": not a table";
+        FormationSample fs;
+        auto b = readVec((*t)["ball"].node(), where + ": 'ball'");
+        if (auto* err = std::get_if<std::string>(&b)) return *err;
+        fs.ball = std::get<Vec2>(b);
+        const auto* pos = (*t)["pos"].as_array();
+        if (!pos || pos->size() != 11) return where + ": 'pos' must hold 11 [x, y] pairs";
+        for (size_t i = 0; i < 11; ++i) {
+            auto p = readVec(pos->get(i), where + ": pos " + std::to_string(i + 1));
+            if (auto* err = std::get_if<std::string>(&p)) return *err;
+            fs.slots[i] = std::get<Vec2>(p);
+        }
+        f.samples_.push_back(fs);
+        if (mirror && fs.ball.y > 1e-9) {
+            FormationSample m;
+            m.ball = {fs.ball.x, -fs.ball.y};
+            for (size_t i = 0; i < 11; ++i) {
+                const Vec2 q = fs.slots[static_cast<size_t>(f.roles_[i].pair - 1)];
+                m.slots[i] = {q.x, -q.y};
+            }
+            f.samples_.push_back(m);
+        }
+    }
+    std::vector<Vec2> balls;
+    for (const auto& s : f.samples_) balls.push_back(s.ball);
+    auto tri = std::make_shared<const Delaunay>(balls);
+    if (!tri->valid()) {
+        return std::string("formation: the sample ball positions cannot be triangulated "
+                           "(duplicates, or all on one line)");
+    }
+    f.triangulation_ = std::move(tri);
     return f;
 }
 
@@ -114,12 +130,23 @@ const Role& Formation::role(int unum) const {
     return roles_[static_cast<size_t>(std::clamp(unum, 1, 11) - 1)];
 }
 
+std::array<Vec2, 11> Formation::positions(Vec2 ball) const {
+    std::array<Vec2, 11> out{};
+    const auto w = triangulation_->weights(ball);
+    for (int k = 0; k < 3; ++k) {
+        const auto& s = samples_[static_cast<size_t>(w.index[static_cast<size_t>(k)])];
+        const double wk = w.weight[static_cast<size_t>(k)];
+        for (size_t i = 0; i < 11; ++i) out[i] += s.slots[i] * wk;
+    }
+    for (auto& p : out) {
+        p.x = std::clamp(p.x, -52.0, 52.0);
+        p.y = std::clamp(p.y, -33.0, 33.0);
+    }
+    return out;
+}
+
 Vec2 Formation::position(int unum, Vec2 ball) const {
-    const Role& r = role(unum);
-    Vec2 p{r.home.x + r.attraction.x * ball.x, r.home.y + r.attraction.y * ball.y};
-    p.x = std::clamp(p.x, r.min_x, r.max_x);
-    p.y = std::clamp(p.y, -32.0, 32.0);
-    return p;
+    return positions(ball)[static_cast<size_t>(std::clamp(unum, 1, 11) - 1)];
 }
 
 Vec2 Formation::kickoffPosition(int unum) const {

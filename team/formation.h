@@ -2,10 +2,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
+#include "team/delaunay.h"
 #include "sim/geom/vec2.h"
 
 namespace rc2d::team {
@@ -18,19 +21,23 @@ enum class RoleKind { Goalie, Defender, Midfielder, Forward };
 /// One formation slot. Coordinates are in the team's own frame (we attack +x).
 struct Role {
     RoleKind kind = RoleKind::Midfielder;
-    Vec2 home;               ///< m, position with the ball at the centre spot
+    int pair = 0;            ///< the unum whose slot mirrors this one (itself on the axis)
     Vec2 kickoff;            ///< m, position before kick-off (own half)
-    Vec2 attraction{0.5, 0.3};  ///< how far the slot follows the ball per metre (x, y)
-    double min_x = -52.5;    ///< m, the slot never goes behind this
-    double max_x = 52.5;     ///< m, nor beyond this
 };
 
-/// A formation: eleven roles, slot i for unum i+1, positions as a function of the ball
-/// position (the UvA Trilearn "strategic position": home + attraction * ball, clamped).
+/// The slots of all eleven players for one ball position (helios-style formation sample).
+struct FormationSample {
+    Vec2 ball;                   ///< m, own frame
+    std::array<Vec2, 11> slots;  ///< m, own frame, slot i for unum i+1
+};
+
+/// A formation: eleven roles and a set of samples (ball position -> eleven slots). The slots for
+/// any ball position are interpolated inside the Delaunay triangle of sample ball positions
+/// that contains it (at the nearest hull point outside), as helios-base's formations-dt do.
 class Formation {
 public:
-    /// The built-in 4-3-3 (the same numbers as config/formation.toml).
-    static Formation defaultFormation();
+    /// The built-in 4-3-3 (config/formation.toml, compiled in).
+    static const Formation& defaultFormation();
     /// Parses a formation TOML text (see config/formation.toml); an error names the field.
     static std::variant<Formation, std::string> fromToml(std::string_view text);
     /// Loads a formation file; an error names the file and the field.
@@ -40,13 +47,18 @@ public:
     const Role& role(int unum) const;
     /// Where the slot of `unum` should be for a ball at `ball` (own frame, m).
     Vec2 position(int unum, Vec2 ball) const;
+    /// All eleven slots for a ball at `ball` (own frame, m).
+    std::array<Vec2, 11> positions(Vec2 ball) const;
     /// The kick-off position of `unum` (own frame, m, always in our half).
     Vec2 kickoffPosition(int unum) const;
     const std::string& name() const { return name_; }
+    const std::vector<FormationSample>& samples() const { return samples_; }
 
 private:
-    std::string name_ = "433";
+    std::string name_;
     std::array<Role, 11> roles_{};
+    std::vector<FormationSample> samples_;
+    std::shared_ptr<const Delaunay> triangulation_;
 };
 
 }  // namespace rc2d::team
