@@ -1,34 +1,24 @@
 // SPDX-License-Identifier: MIT
-// The goalie: positioning between the ball and the goal centre, catching inside the own
-// penalty area (never a ball a teammate played last: back_pass), clearing, goal kicks and
-// the free kick after a catch.
+// The goalie: waits on the bisector of the shot angle (team/goalie_geometry.h), moves
+// with side dashes so the body keeps facing the ball, runs to the save point of a ball rolling
+// into the goal, catches inside the own penalty area (a ball a teammate kicked last only when
+// it would go in: a back_pass free kick is cheaper than a goal), clears or distributes, and
+// takes goal kicks and the free kick after a catch.
 #include <algorithm>
 #include <cmath>
 
 #include "team/brain_cycle.h"
+#include "team/goalie_geometry.h"
 #include "team/movement.h"
 
 namespace rc2d::team::detail {
 namespace {
 
-constexpr double kOwnGoalX = -52.5;
-
 // The ball is in our penalty area with a margin for belief errors (CatchRef: a catch outside
 // is a catch_fault).
 bool ballInOwnArea(Vec2 b) { return b.x < -36.3 && b.x > -52.4 && std::abs(b.y) < 19.9; }
 
-Vec2 guardSpot(Vec2 ball) {
-    const Vec2 goal{kOwnGoalX, 0.0};
-    const Vec2 d = ball - goal;
-    const double dist = d.norm();
-    // Further out as the ball comes closer to narrow the angle, but never off the line by
-    // more than 7 m, and back on the line when the ball is at the goal mouth.
-    const double r = std::clamp(0.12 * dist + 1.0, 1.0, 7.0);
-    Vec2 p = dist > 0.1 ? goal + d * (r / dist) : goal + Vec2{1.0, 0.0};
-    p.x = std::max(p.x, -51.5);
-    p.y = std::clamp(p.y, -6.5, 6.5);
-    return p;
-}
+double goalHalfWidth(const Cycle& c) { return c.model.server.goal_width / 2.0; }
 
 TeamAction goalieKick(const Cycle& c, KickOptions o) {
     // No dribbling in front of our own goal: a safe pass, else a clearance.
@@ -38,6 +28,35 @@ TeamAction goalieKick(const Cycle& c, KickOptions o) {
     }
     c.memory.last_touch_ours = true;
     return {c.planner.clearance(c.v, o).command, "goalie_clear"};
+}
+
+// The goalie's catch reach: the catch box can point anywhere within +-90 deg of the body, so a
+// ball within the (safe) box length is catchable (Player::goalieCatch).
+double catchReach(const Cycle& c) {
+    const auto& types = c.model.types;
+    const params::PlayerType t = (c.v.self.type_index >= 0 &&
+                                  c.v.self.type_index < static_cast<int>(types.size()))
+                                     ? types[static_cast<size_t>(c.v.self.type_index)]
+                                     : params::PlayerType::defaultType(c.model.server);
+    return params::deriveType(c.model.server, t).catchable_area_l_min;
+}
+
+// Moves the goalie. Short or urgent moves are side/back dashes (no turn, the ball stays in
+// view); a longer run across the goal mouth turns first, since a side dash is only
+// side_dash_rate as fast as a forward one.
+TeamAction goalieMove(const Cycle& c, Vec2 target, double tol, double power, bool urgent,
+                      std::string_view intent) {
+    const auto& v = c.v;
+    const Vec2 to = target - v.self.pos;
+    if (to.norm() > std::max(2.5, tol) && !urgent) {
+        const double diff = std::abs(geom::normalizeRad(to.angleRad() - v.self.body_rad));
+        if (diff > geom::degToRad(50.0) && diff < geom::degToRad(130.0)) {
+            return {turnTowards(c.model, v.self, to.angleRad()), intent};
+        }
+    }
+    auto cmd = omniDashTo(c.model, v.self, target, tol, power);
+    if (std::holds_alternative<physics::NoCommand>(cmd)) return faceBall(c);
+    return {cmd, intent};
 }
 
 }  // namespace
@@ -72,14 +91,22 @@ TeamAction goalieDecision(const Cycle& c) {
         a.intent = "setplay_kick";
         return a;
     }
+    const Vec2 guard = goalieGuardPoint(v.ball.pos, goalHalfWidth(c));
     if (!isPlayOn(m) && m != PlayMode::Unknown) {
         // Every other stopped mode: guard the goal.
-        return position(c, guardSpot(v.ball.pos), "goalie_guard");
+        return goalieMove(c, guard, 0.5, dashPowerFor(c.model, v.self, Effort::Normal), false,
+                          "goalie_guard");
     }
 
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
+    const BallPath path{v.ball.pos, v.ball.vel};
+    const auto crossing = crossesOurGoal(path, c.reach.ballDecay(), goalHalfWidth(c), 1.0, 50);
     const bool back_pass = c.memory.last_touch_ours.value_or(false);
-    if (c.catchable && ballInOwnArea(v.ball.pos) && !back_pass &&
+    // A ball a teammate played last is kicked, not caught (back_pass), if we can.
+    if (back_pass && c.kickable) return goalieKick(c, kickOptions(c));
+    const double dist_ball = (v.ball.pos - v.self.pos).norm();
+    if (ballInOwnArea(v.ball.pos) && (!back_pass || crossing) && v.ball.age <= 1 &&
+        dist_ball <= catchReach(c) - 0.05 &&
         v.time - c.memory.last_catch_time >= c.model.server.catch_ban_cycle) {
         const double rel =
             geom::normalizeRad((v.ball.pos - v.self.pos).angleRad() - v.self.body_rad);
@@ -89,18 +116,26 @@ TeamAction goalieDecision(const Cycle& c) {
         }
     }
     if (c.kickable) return goalieKick(c, kickOptions(c));
-    if (c.race.self_is_fastest_mate && c.race.self) {
-        const BallPath path{v.ball.pos, v.ball.vel};
-        const Vec2 meet = path.at(*c.race.self, c.reach.ballDecay());
-        if (ballInOwnArea(meet) || meet.x < -40.0) return intercept(c);
+
+    if (crossing) {
+        // A ball on its way in: the first point of its path we can be at in time.
+        Mover me = moverOf(v.self);
+        me.reach_radius = catchReach(c) * 0.9;
+        if (auto save = savePoint(c.reach, me, path, me.reach_radius, crossing->cycle)) {
+            return goalieMove(c, save->point, 0.3, 100.0, true, "goalie_save");
+        }
+        // Too late for a clean save: to the crossing point, it may still hit us.
+        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, true, "goalie_dive");
     }
-    const Vec2 spot = guardSpot(v.ball.pos);
-    const double dist = (spot - v.self.pos).norm();
-    if (dist < 0.6) return faceBall(c);
-    const double power = v.ball.pos.x < -20.0 ? 100.0 : staminaAwarePower(c.model, v.self, 60.0);
-    auto cmd = goTo(c.model, v.self, spot, 0.6, power);
-    if (std::holds_alternative<physics::NoCommand>(cmd)) return faceBall(c);
-    return {cmd, "goalie_guard"};
+    if (c.race.self_is_fastest_mate && c.race.self) {
+        const Vec2 meet = path.at(*c.race.self, c.reach.ballDecay());
+        const bool first = !c.race.best_opp || *c.race.self + 1 < *c.race.best_opp;
+        if ((ballInOwnArea(meet) || meet.x < -40.0) && first) return intercept(c);
+    }
+    // Hurry only when a shot may come soon and we are well off the spot.
+    const bool hurry = v.ball.pos.x < -25.0 && (guard - v.self.pos).norm() > 1.5;
+    const double power = dashPowerFor(c.model, v.self, hurry ? Effort::Sprint : Effort::Normal);
+    return goalieMove(c, guard, 0.5, power, false, "goalie_guard");
 }
 
 }  // namespace rc2d::team::detail
