@@ -7,6 +7,7 @@
 
 #include "team/formation.h"
 #include "team/kick_planner.h"
+#include "team/movement.h"
 #include "team/reach_model.h"
 #include "team/team_brain.h"
 #include "team/team_view.h"
@@ -50,6 +51,9 @@ KickOptions kickOptions(const Cycle& c);
 TeamAction intercept(const Cycle& c);
 /// Move to the formation slot for the current ball (with stamina care) or face the ball.
 TeamAction position(const Cycle& c, Vec2 target, std::string_view intent);
+/// Move to target at the dash power of `effort` (side dashes when close), else face the ball.
+TeamAction moveToward(const Cycle& c, Vec2 target, double tolerance, Effort effort,
+                      std::string_view intent);
 /// Play a kickable ball (shoot / pass / dribble / clear) and remember the touch.
 TeamAction playBall(const Cycle& c, const KickOptions& o);
 /// Face the ball without moving (or search for it).

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/params/formulas.h"
+#include "sim/physics/formulas.h"
 
 namespace rc2d::team {
 namespace {
@@ -52,6 +53,68 @@ double staminaAwarePower(const physics::Model& m, const SelfView& self, double w
     const double low = m.server.effort_dec_thr * m.server.stamina_max + 600.0;
     if (self.stamina < low) return std::min(wanted, t.stamina_inc_max);
     return wanted;
+}
+
+double dashPowerFor(const physics::Model& m, const SelfView& self, Effort effort) {
+    const auto& t = selfType(m, self);
+    const auto& sp = m.server;
+    const double inc = t.stamina_inc_max;  // recovery 1 assumed (it only drops when exhausted)
+    // Effort falls below effort_dec_thr * stamina_max and never fully comes back in a half.
+    const double danger = sp.effort_dec_thr * sp.stamina_max + 400.0;
+    // The capacity left for the rest of the half, per cycle, against the full recovery rate.
+    const double budget = std::clamp(self.stamina_budget / std::max(inc, 1.0), 0.0, 1.0);
+    switch (effort) {
+        case Effort::Sprint:
+            if (self.stamina < danger) return std::min(sp.max_dash_power, inc);
+            // Running out of capacity before the half ends: sprints get shorter.
+            return budget > 0.8 ? sp.max_dash_power
+                                : std::clamp(100.0 * budget / 0.8, inc, sp.max_dash_power);
+        case Effort::Normal:
+            if (self.stamina < danger) return std::min(sp.max_dash_power, 0.5 * inc);
+            if (self.stamina < 0.5 * sp.stamina_max) return std::min(sp.max_dash_power, 0.9 * inc);
+            return std::clamp(1.5 * inc * budget * budget, 0.5 * inc, sp.max_dash_power);
+        case Effort::Recover:
+            return std::min(sp.max_dash_power, 0.5 * inc);
+    }
+    return inc;
+}
+
+physics::BodyCommand omniDashTo(const physics::Model& m, const SelfView& self, Vec2 target,
+                                double tolerance, double max_power) {
+    if ((target - self.pos).norm() <= tolerance) return physics::NoCommand{};
+    physics::PlayerState ps;
+    ps.pos = self.pos;
+    ps.vel = self.vel;
+    ps.body_rad = self.body_rad;
+    ps.pending_body_rad = self.body_rad;
+    ps.stamina = self.stamina;
+    ps.effort = self.effort;
+    ps.type_index = std::clamp(self.type_index, 0, std::max(0, static_cast<int>(m.types.size()) - 1));
+    ps.goalie = self.goalie;
+    const Vec2 want = target - (self.pos + self.vel);  // what the dash must add
+    double best_res = want.norm();
+    physics::BodyCommand best = physics::NoCommand{};
+    for (int k = -36; k < 36; ++k) {
+        const double dir = 5.0 * k;
+        const Vec2 a = physics::dashAccel(m, ps, m.server.max_dash_power, dir);
+        const double a2 = a.squaredNorm();
+        if (a2 < 1e-12) continue;
+        const double frac = std::clamp(want.dot(a) / a2, 0.0, max_power / m.server.max_dash_power);
+        const double res = (want - a * frac).norm();
+        if (res < best_res - 1e-9) {
+            best_res = res;
+            best = physics::Dash{std::max(1.0, frac * m.server.max_dash_power), dir};
+        }
+    }
+    return best;
+}
+
+physics::BodyCommand moveTo(const physics::Model& m, const SelfView& self, Vec2 target,
+                            double tolerance, double power, double omni_radius) {
+    if ((target - self.pos).norm() <= omni_radius) {
+        return omniDashTo(m, self, target, tolerance, power);
+    }
+    return goTo(m, self, target, tolerance, power);
 }
 
 }  // namespace rc2d::team

@@ -21,4 +21,28 @@ physics::BodyCommand goTo(const physics::Model& m, const SelfView& self, Vec2 ta
 /// `wanted` while stamina is high, at most the type's stamina_inc_max when it is low.
 double staminaAwarePower(const physics::Model& m, const SelfView& self, double wanted);
 
+/// How urgently a player moves; the dash power follows from it and the stamina.
+enum class Effort {
+    Sprint,   ///< chasing, pressing, goal-side recovery: full power unless nearly exhausted
+    Normal,   ///< positioning: what the stamina recovers per cycle and a bit more
+    Recover,  ///< nothing urgent: below the recovery rate, so stamina comes back
+};
+
+/// The dash power for an effort (helios-style): Sprint 100 until the stamina nears the level
+/// where effort starts to drop (then the type's stamina_inc_max); Normal 1.5 x the recovery per
+/// cycle (capped at 100), and the recovery rate only once the stamina is below half; Recover
+/// half the recovery rate.
+double dashPowerFor(const physics::Model& m, const SelfView& self, Effort effort);
+
+/// One dash without turning (any direction the server allows, 5-degree steps) that brings
+/// `self` nearest to `target` next cycle, power at most `max_power` and less near the target.
+/// NoCommand within `tolerance` (m). For short moves where a turn would waste a cycle.
+physics::BodyCommand omniDashTo(const physics::Model& m, const SelfView& self, Vec2 target,
+                                double tolerance, double max_power);
+
+/// goTo for far targets, omniDashTo for near ones (within `omni_radius` m) or when the body
+/// should keep facing where it faces (the goalie).
+physics::BodyCommand moveTo(const physics::Model& m, const SelfView& self, Vec2 target,
+                            double tolerance, double power, double omni_radius);
+
 }  // namespace rc2d::team

@@ -7,7 +7,10 @@
 #include <cmath>
 
 #include "team/brain_cycle.h"
+#include "team/defense.h"
+#include "team/goalie_geometry.h"
 #include "team/movement.h"
+#include "team/tackle.h"
 
 namespace rc2d::team {
 namespace {
@@ -19,6 +22,37 @@ void mirrorPlayer(PlayerView& p) {
     p.pos = mirror(p.pos);
     p.vel = mirror(p.vel);
     if (p.body_rad) p.body_rad = mirrorAngle(*p.body_rad);
+}
+
+struct Toucher {
+    bool ours = false;
+    bool self = false;
+};
+
+// The player nearest to the ball within `radius` m, if any.
+std::optional<Toucher> nearestToBall(const TeamView& v, double radius) {
+    double best = radius;
+    std::optional<Toucher> t;
+    const double dself = (v.self.pos - v.ball.pos).norm();
+    if (dself < best) {
+        best = dself;
+        t = Toucher{true, true};
+    }
+    for (const auto& p : v.teammates) {
+        const double d = (p.pos - v.ball.pos).norm();
+        if (d < best) {
+            best = d;
+            t = Toucher{true, false};
+        }
+    }
+    for (const auto& p : v.opponents) {
+        const double d = (p.pos - v.ball.pos).norm();
+        if (d < best) {
+            best = d;
+            t = Toucher{false, false};
+        }
+    }
+    return t;
 }
 
 // After a set-play kick the taker keeps off the ball this long unless someone else touches
@@ -65,8 +99,9 @@ TeamBrain::TeamBrain(const physics::Model& model, Formation formation,
       options_(options) {}
 
 TeamAction TeamBrain::decide(const TeamView& world_view) {
-    const TeamView v = toOwnFrame(world_view);
+    TeamView v = toOwnFrame(world_view);
     BrainMemory& mem = memory_;
+    trackStamina(v);
 
     // Mode bookkeeping: time stands still in several modes, so count calls as well.
     if (!(v.mode == mem.mode)) {
@@ -77,40 +112,25 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         ++mem.mode_cycles;
     }
 
-    // Who touched the ball: a fresh observation whose velocity is not the decayed old one.
-    if (v.ball.known && v.ball.age == 0 && mem.have_prev_ball && mem.prev_time == v.time - 1) {
-        const Vec2 expected = mem.prev_ball_vel * model_->server.ball_decay;
-        if ((v.ball.vel - expected).norm() > 0.2) {
-            double best = 2.5;
-            std::optional<bool> ours;
-            bool self_nearest = false;
-            const double dself = (v.self.pos - v.ball.pos).norm();
-            if (dself < best) {
-                best = dself;
-                ours = true;
-                self_nearest = true;
-            }
-            for (const auto& p : v.teammates) {
-                const double d = (p.pos - v.ball.pos).norm();
-                if (d < best) {
-                    best = d;
-                    ours = true;
-                    self_nearest = false;
+    // Who kicked the ball last (the back_pass rule, CatchRef::kickTaken): a fresh observation
+    // whose velocity is not the decayed one of the last fresh observation (up to 3 cycles
+    // back: most players see every second cycle) was kicked by the player nearest to it.
+    if (v.ball.known && v.ball.age == 0 && mem.have_prev_ball && v.time > mem.prev_time &&
+        v.time - mem.prev_time <= 3) {
+        const int dt = v.time - mem.prev_time;
+        const Vec2 expected = mem.prev_ball_vel * std::pow(model_->server.ball_decay, dt);
+        if ((v.ball.vel - expected).norm() > 0.15 + 0.1 * dt) {
+            if (auto t = nearestToBall(v, 2.5)) {
+                mem.last_touch_ours = t->ours;
+                if (t->ours && !t->self && v.time > mem.setplay_kick_time + 1) {
+                    mem.setplay_kick_time = -1000;  // someone else played it: the ban is over
                 }
-            }
-            for (const auto& p : v.opponents) {
-                const double d = (p.pos - v.ball.pos).norm();
-                if (d < best) {
-                    best = d;
-                    ours = false;
-                    self_nearest = false;
-                }
-            }
-            if (ours) mem.last_touch_ours = ours;
-            if (ours && !self_nearest && v.time > mem.setplay_kick_time + 1) {
-                mem.setplay_kick_time = -1000;  // someone else played it: the ban is over
             }
         }
+    }
+    // An opponent with the ball at his feet plays it next, whatever we saw before.
+    if (v.ball.known && v.ball.age <= 1) {
+        if (auto t = nearestToBall(v, 1.0); t && !t->ours) mem.last_touch_ours = false;
     }
     if (v.ball.known && v.ball.age == 0) {
         mem.have_prev_ball = true;
@@ -137,6 +157,37 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         c.catchable = dist_ball <= 0.5 * (d.catchable_area_l_min + d.catchable_area_l_max);
     }
 
+    TeamAction a = decideMode(c);
+    mem.last_dash_cost = 0.0;
+    if (const auto* d = std::get_if<physics::Dash>(&a.body)) mem.last_dash_cost = d->power;
+    return a;
+}
+
+void TeamBrain::trackStamina(TeamView& v) {
+    BrainMemory& mem = memory_;
+    const auto& sp = model_->server;
+    const int half_len = std::max(1, sp.half_time * 10);
+    const int half = v.time / half_len;
+    if (half != mem.half || v.mode.mode == PlayMode::BeforeKickOff) {
+        mem.half = half;
+        mem.capacity_used = 0.0;
+    } else if (mem.last_stamina >= 0.0) {
+        // Player::updateStamina: what came back this step was taken from the capacity.
+        const auto& types = model_->types;
+        const double inc = (v.self.type_index >= 0 && v.self.type_index < static_cast<int>(types.size()))
+                               ? types[static_cast<size_t>(v.self.type_index)].stamina_inc_max
+                               : 45.0;
+        mem.capacity_used +=
+            std::clamp(v.self.stamina - (mem.last_stamina - mem.last_dash_cost), 0.0, inc);
+    }
+    mem.last_stamina = v.self.stamina;
+    const double left = std::max(0.0, sp.stamina_capacity - mem.capacity_used);
+    const int cycles_left = std::max(1, (half + 1) * half_len - v.time);
+    v.self.stamina_budget = left / cycles_left;
+}
+
+TeamAction TeamBrain::decideMode(detail::Cycle& c) {
+    const TeamView& v = c.v;
     const PlayMode m = v.mode.mode;
     if (m == PlayMode::TimeOver) return {physics::NoCommand{}, "time_over"};
     if (m == PlayMode::BeforeKickOff || m == PlayMode::AfterGoal || m == PlayMode::KickOff) {
@@ -251,11 +302,22 @@ TeamAction intercept(const Cycle& c) {
 
 TeamAction position(const Cycle& c, Vec2 target, std::string_view intent) {
     const auto& v = c.v;
+    // Hurry back when the slot is behind us and the ball is in our half (the goal-side run
+    // that stops counter-attacks); otherwise move at a pace the stamina can keep up.
+    const bool recovering = target.x < v.self.pos.x - 5.0 && v.ball.pos.x < v.self.pos.x;
     const double dist = (target - v.self.pos).norm();
-    if (dist < 1.0) return faceBall(c);
-    const double wanted = dist > 8.0 ? 100.0 : (dist > 3.0 ? 70.0 : 40.0);
-    const double power = staminaAwarePower(c.model, v.self, wanted);
-    auto cmd = goTo(c.model, v.self, target, 1.0, power);
+    const Effort e = recovering ? Effort::Sprint : Effort::Normal;
+    // Slots far from the ball need not be exact (helios-base's distance threshold): fewer
+    // dashes, more stamina for the runs that matter.
+    const double tol = std::max(1.0, 0.1 * (v.ball.pos - v.self.pos).norm());
+    return moveToward(c, target, tol, e, intent);
+}
+
+TeamAction moveToward(const Cycle& c, Vec2 target, double tolerance, Effort effort,
+                      std::string_view intent) {
+    const auto& v = c.v;
+    const double power = dashPowerFor(c.model, v.self, effort);
+    auto cmd = moveTo(c.model, v.self, target, tolerance, power, 2.5);
     if (std::holds_alternative<physics::NoCommand>(cmd)) return faceBall(c);
     return {cmd, intent};
 }
@@ -292,19 +354,110 @@ Vec2 adjustedSlot(const Cycle& c, Vec2 slot) {
     return slot;
 }
 
+namespace {
+
+// The opponent nearest to the ball (the one who has it or gets it next), as an index.
+std::optional<int> ballHolder(const TeamView& v) {
+    std::optional<int> best;
+    double best_d = 1e9;
+    for (int i = 0; i < static_cast<int>(v.opponents.size()); ++i) {
+        const double d = (v.opponents[static_cast<size_t>(i)].pos - v.ball.pos).norm();
+        if (d < best_d) {
+            best_d = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+// Whether self is, of all our field players, the one who gets to `p` first (ties: lower unum).
+bool firstTo(const Cycle& c, Vec2 p) {
+    const auto& v = c.v;
+    const int mine = c.reach.cyclesToPoint(moverOf(v.self), p, 1.0);
+    for (const auto& tm : v.teammates) {
+        if (tm.goalie || tm.unum == 0 || tm.age > 10) continue;
+        const int t = c.reach.cyclesToPoint(moverOf(c.reach, tm, false), p, 1.0) + tm.age / 3;
+        if (t < mine || (t == mine && tm.unum < v.self.unum)) return false;
+    }
+    return true;
+}
+
+// Tackle when the ball is in reach and would otherwise be theirs (or go into our goal).
+std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
+    const auto& v = c.v;
+    if (v.ball.age > 1) return std::nullopt;
+    const int self_t = c.race.self.value_or(99);
+    const int opp_t = c.race.best_opp.value_or(99);
+    const BallPath path{v.ball.pos, v.ball.vel};
+    const bool into_goal = crossesOurGoal(path, c.reach.ballDecay(),
+                                          c.model.server.goal_width / 2.0, 1.0, 30).has_value();
+    const bool lost = opp_t <= 1 || opp_t < self_t || into_goal;
+    // A failed tackle freezes us for tackle_cycles: demand a good chance, less of one when a
+    // shot is near.
+    const bool danger = v.ball.pos.x < -30.0 && std::abs(v.ball.pos.y) < 22.0;
+    const double min_p = into_goal ? 0.3 : (danger ? 0.6 : 0.8);
+    if (auto t = chooseTackle(c.model, v, min_p, lost)) {
+        c.memory.last_touch_ours = true;
+        return TeamAction{physics::Tackle{t->dir_deg, false}, "tackle"};
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
 TeamAction playOnField(const Cycle& c) {
     const auto& v = c.v;
     const bool banned = v.time < c.memory.setplay_kick_time + kSetPlayTouchBan;
     if (c.kickable) return playBall(c, kickOptions(c));
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
     if (banned && (v.ball.pos - v.self.pos).norm() < 3.0) return faceBall(c);
-    if (c.race.self_is_fastest_mate) return intercept(c);
-    // A second man presses when the opponents win the race by far near our goal.
-    if (c.race.self && c.race.best_opp && c.race.best_mate && *c.race.best_opp + 3 < *c.race.best_mate &&
-        *c.race.self <= *c.race.best_mate + 2 && v.ball.pos.x < -20.0) {
-        return intercept(c);
-    }
+    if (auto t = tackleIfWorth(c)) return *t;
+
+    const auto& r = c.race;
+    const int self_t = r.self.value_or(99);
+    const int mate_t = r.best_mate.value_or(99);
+    const int opp_t = r.best_opp.value_or(99);
+    // Chase (helios-base's rule): very close, or the team's fastest and not hopelessly late.
+    if (self_t <= 2 && mate_t > 0) return intercept(c);
+    if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
+
+    const bool their_ball = opp_t < std::min(self_t, mate_t);
     const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos));
+    if (their_ball) {
+        // Press: the first of us to the point between the ball (where they get it) and our
+        // goal blocks the way and tackles from there.
+        const Vec2 at = BallPath{v.ball.pos, v.ball.vel}.at(std::min(opp_t, 20), c.reach.ballDecay());
+        const Vec2 block = blockPoint(at, 1.2);
+        if (firstTo(c, block)) return moveToward(c, block, 0.5, Effort::Sprint, "press");
+        // A second man closes in near our goal.
+        if (at.x < -30.0 && r.self && *r.self <= mate_t + 3) {
+            return moveToward(c, blockPoint(at, 3.5), 0.7, Effort::Sprint, "press2");
+        }
+        // Mark the dangerous opponents in our half, goal-side.
+        if (at.x < 10.0) {
+            std::vector<MarkCandidate> cands;
+            const auto slots = c.formation.positions(v.ball.pos);
+            auto add = [&](int unum) {
+                const RoleKind k = c.formation.role(unum).kind;
+                if (k == RoleKind::Defender || k == RoleKind::Midfielder) {
+                    cands.push_back({unum, slots[static_cast<size_t>(unum - 1)]});
+                }
+            };
+            add(v.self.unum);
+            for (const auto& tm : v.teammates) {
+                if (tm.unum >= 1 && tm.unum <= 11 && !tm.goalie) add(tm.unum);
+            }
+            const auto marks = assignMarks(v, cands, ballHolder(v), std::max(at.x + 15.0, -10.0), 18.0);
+            for (const auto& mk : marks) {
+                if (mk.marker == v.self.unum) {
+                    // Sprint only to catch up with a runner near our goal.
+                    const bool urgent = mk.point.x < -30.0 && (mk.point - v.self.pos).norm() > 3.0;
+                    return moveToward(c, mk.point, 0.7, urgent ? Effort::Sprint : Effort::Normal,
+                                      "mark");
+                }
+            }
+        }
+    }
     return position(c, slot, "formation");
 }
 

@@ -11,6 +11,9 @@
 #include "skills/intercept/intercept_policy.h"
 
 namespace rc2d::team {
+namespace detail {
+struct Cycle;
+}
 
 /// Tunables of the team play (defaults are what rc2d plays with).
 struct TeamOptions {
@@ -31,6 +34,11 @@ struct BrainMemory {
     bool have_prev_ball = false;
     Vec2 prev_ball_vel;
     int prev_time = -1;
+    // Stamina capacity bookkeeping (the server refills it at each half's kick-off).
+    int half = -1;                 ///< index of the half the estimate is for
+    double capacity_used = 0.0;    ///< stamina recovered so far this half, i.e. capacity spent
+    double last_stamina = -1.0;    ///< stamina seen in the previous decide()
+    double last_dash_cost = 0.0;   ///< stamina our previous command costs
 };
 
 /// The per-cycle team decision for one player: formation, kick-off positioning, interception
@@ -49,6 +57,10 @@ public:
     const Formation& formation() const { return formation_; }
 
 private:
+    /// Estimates the capacity spent this half and sets v.self.stamina_budget.
+    void trackStamina(TeamView& v);
+    TeamAction decideMode(detail::Cycle& c);
+
     const physics::Model* model_;
     ReachModel reach_;
     KickPlanner planner_;

@@ -95,6 +95,9 @@ struct SelfView {
     double neck_rad = 0.0;      ///< neck relative to the body
     double stamina = 8000.0;
     double effort = 1.0;
+    /// Stamina the remaining capacity can give back per cycle until the half ends
+    /// (stamina_capacity model, v13+): TeamBrain estimates it from the stamina it sees.
+    double stamina_budget = 1e9;
     int type_index = 0;
     bool goalie = false;
 };

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// The tackle decision. The formulas are rcssserver 19's Player::tackle (success chance, v12+
+// acceleration) and Referee::checkFoul (when an ordinary tackle is a charge).
+#include "team/tackle.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rc2d::team {
+namespace {
+
+const params::PlayerType& typeOf(const physics::Model& m, int idx) {
+    static const params::PlayerType kDefault{};
+    if (idx < 0 || idx >= static_cast<int>(m.types.size())) {
+        return m.types.empty() ? kDefault : m.types[0];
+    }
+    return m.types[static_cast<size_t>(idx)];
+}
+
+double kickableOf(const physics::Model& m, int idx) {
+    const auto& t = typeOf(m, idx);
+    return t.player_size + t.kickable_margin + m.server.ball_size;
+}
+
+}  // namespace
+
+double tackleProbability(const physics::Model& model, const SelfView& self, Vec2 ball) {
+    const auto& sp = model.server;
+    const Vec2 rel = (ball - self.pos).rotated(-self.body_rad);
+    const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
+    if (std::abs(dist) <= 1e-5) return 0.0;
+    const double fail = std::pow(std::abs(rel.x) / dist, sp.tackle_exponent) +
+                        std::pow(std::abs(rel.y) / sp.tackle_width, sp.tackle_exponent);
+    return std::clamp(1.0 - fail, 0.0, 1.0);
+}
+
+Vec2 tackleAccel(const physics::Model& model, const SelfView& self, Vec2 ball, double dir_deg) {
+    const auto& sp = model.server;
+    const double a = geom::degToRad(std::clamp(dir_deg, sp.minmoment, sp.maxmoment));
+    double eff = (sp.max_back_tackle_power +
+                  (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - std::abs(a) / geom::kPi)) *
+                 sp.tackle_power_rate;
+    const Vec2 rel = (ball - self.pos).rotated(-self.body_rad);
+    eff *= 1.0 - 0.5 * std::abs(rel.angleRad()) / geom::kPi;
+    return Vec2::polar(eff, a + self.body_rad);
+}
+
+bool tackleRisksFoul(const physics::Model& model, const TeamView& own) {
+    const Vec2 to_ball = own.ball.pos - own.self.pos;
+    const double ball_dist = to_ball.norm();
+    const double ball_dir = to_ball.angleRad();
+    const double self_size = typeOf(model, own.self.type_index).player_size;
+    for (const auto& o : own.opponents) {
+        if ((o.pos - own.ball.pos).norm() > kickableOf(model, o.type_index)) continue;
+        const Vec2 rel = (o.pos - own.self.pos).rotated(-ball_dir);
+        if ((o.pos - own.self.pos).norm() > ball_dist) continue;
+        if (rel.x < 0.0 || std::abs(rel.y) > typeOf(model, o.type_index).player_size + self_size) {
+            continue;
+        }
+        // Unknown body: assume the worst (he runs away from us with the ball).
+        if (!o.body_rad || std::abs(geom::normalizeRad(*o.body_rad - ball_dir)) <= geom::kPi / 2) {
+            return true;
+        }
+    }
+    return false;
+}
+
+std::optional<TackleChoice> chooseTackle(const physics::Model& model, const TeamView& own,
+                                         double min_probability, bool ball_lost) {
+    const double p = tackleProbability(model, own.self, own.ball.pos);
+    if (p < min_probability || !ball_lost) return std::nullopt;
+    if (tackleRisksFoul(model, own)) return std::nullopt;
+    const auto& sp = model.server;
+    std::optional<TackleChoice> best;
+    double best_score = -1e9;
+    for (int k = -18; k < 18; ++k) {
+        const double dir = 10.0 * k;
+        Vec2 vel = own.ball.vel + tackleAccel(model, own.self, own.ball.pos, dir);
+        if (vel.norm() > sp.ball_speed_max) vel = vel * (sp.ball_speed_max / vel.norm());
+        const Vec2 next = own.ball.pos + vel;
+        // Never into or across the front of our own goal.
+        if (next.x < -47.0 && std::abs(next.y) < 12.0 && vel.x < 0.0) continue;
+        bool reached = false;
+        for (const auto& o : own.opponents) {
+            if ((o.pos + o.vel - next).norm() < kickableOf(model, o.type_index) + 0.3) {
+                reached = true;
+                break;
+            }
+        }
+        // Forward and away from the centre of our goal; speed breaks ties.
+        const double away = (next - Vec2{-52.5, 0.0}).norm();
+        const double score = vel.x + 0.05 * away + 0.2 * vel.norm() - (reached ? 3.0 : 0.0);
+        if (score > best_score) {
+            best_score = score;
+            best = TackleChoice{dir, p, vel};
+        }
+    }
+    return best;
+}
+
+}  // namespace rc2d::team
