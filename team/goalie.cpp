@@ -99,6 +99,11 @@ TeamAction goalieDecision(const Cycle& c) {
     }
 
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
+    // Lost sight of the ball: face the field, where it must be (the neck then covers the
+    // whole front of the goal), before acting on an old belief.
+    if (v.ball.age > 3 && std::abs(geom::normalizeRad(v.self.body_rad)) > geom::degToRad(60.0)) {
+        return {turnTowards(c.model, v.self, 0.0), "goalie_look"};
+    }
     const BallPath path{v.ball.pos, v.ball.vel};
     const auto crossing = crossesOurGoal(path, c.reach.ballDecay(), goalHalfWidth(c), 1.0, 50);
     const bool back_pass = c.memory.last_touch_ours.value_or(false);

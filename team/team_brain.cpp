@@ -59,6 +59,9 @@ std::optional<Toucher> nearestToBall(const TeamView& v, double radius) {
 // it: a second touch after a dash is a free_kick_fault (FreeKickRef::kickTaken).
 constexpr int kSetPlayTouchBan = 15;
 
+// Chasing, tackling and pressing need a ball seen this recently (cycles).
+constexpr int kMaxChaseBallAge = 6;
+
 }  // namespace
 
 TeamView toOwnFrame(const TeamView& world) {
@@ -411,6 +414,9 @@ TeamAction playOnField(const Cycle& c) {
     if (c.kickable) return playBall(c, kickOptions(c));
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
     if (banned && (v.ball.pos - v.self.pos).norm() < 3.0) return faceBall(c);
+    const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos));
+    // An old belief is good enough for the formation, not for chasing or pressing.
+    if (v.ball.age > kMaxChaseBallAge) return position(c, slot, "formation");
     if (auto t = tackleIfWorth(c)) return *t;
 
     const auto& r = c.race;
@@ -422,7 +428,6 @@ TeamAction playOnField(const Cycle& c) {
     if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
 
     const bool their_ball = opp_t < std::min(self_t, mate_t);
-    const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos));
     if (their_ball) {
         // Press: the first of us to the point between the ball (where they get it) and our
         // goal blocks the way and tackles from there.

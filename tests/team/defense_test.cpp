@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: MIT
+// Defence: tackles, pressing, marking, the goalie and the stamina policy, each on hand-made
+// views (own frame = world frame for the left team).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <variant>
+
+#include "team/defense.h"
+#include "team/goalie_geometry.h"
+#include "team/movement.h"
+#include "team/tackle.h"
+#include "team/team_brain.h"
+#include "team_fixture.h"
+
+namespace rc2d::team {
+namespace {
+
+using test::defaultModel;
+using test::makeBrain;
+using test::player;
+using test::playOnView;
+
+template <class T>
+bool is(const TeamAction& a) {
+    return std::holds_alternative<T>(a.body);
+}
+
+TEST(Tackle, ProbabilityFollowsThePlayerTackleArea) {
+    const auto m = defaultModel();
+    SelfView self;
+    self.pos = {0.0, 0.0};
+    self.body_rad = 0.0;
+    // 1 m straight ahead: fail = (1/2)^6.
+    EXPECT_NEAR(tackleProbability(m, self, {1.0, 0.0}), 1.0 - std::pow(0.5, 6), 1e-12);
+    // Behind the body (tackle_back_dist 0) and beyond tackle_dist: never.
+    EXPECT_EQ(tackleProbability(m, self, {-0.5, 0.0}), 0.0);
+    EXPECT_EQ(tackleProbability(m, self, {2.1, 0.0}), 0.0);
+    // Sideways the width is 1.25 m.
+    EXPECT_GT(tackleProbability(m, self, {0.5, 1.0}), 0.7);
+    EXPECT_EQ(tackleProbability(m, self, {0.5, 1.3}), 0.0);
+    // The full-power forward tackle gives max_tackle_power * tackle_power_rate, less by the
+    // ball's angle in the body frame.
+    EXPECT_NEAR(tackleAccel(m, self, {1.0, 0.0}, 0.0).x, 100.0 * 0.027, 1e-12);
+    EXPECT_NEAR(tackleAccel(m, self, {1.0, 0.0}, 180.0).norm(), 0.0, 1e-12);
+}
+
+TEST(Tackle, ChargingFromBehindIsAFoulRisk) {
+    const auto m = defaultModel();
+    // We stand behind the opponent who dribbles away from us, the ball beyond him.
+    auto v = playOnView(m, 4, {-30.0, 0.0}, {-28.4, 0.0});
+    v.self.body_rad = 0.0;
+    auto o = player(9, {-29.2, 0.0});
+    o.body_rad = 0.0;  // facing away from us
+    v.opponents.push_back(o);
+    EXPECT_TRUE(tackleRisksFoul(m, v));
+    // Facing us (he comes at us), or off the line to the ball: no charge.
+    v.opponents[0].body_rad = geom::kPi;
+    EXPECT_FALSE(tackleRisksFoul(m, v));
+    v.opponents[0].body_rad = 0.0;
+    v.opponents[0].pos = {-29.2, 1.2};
+    EXPECT_FALSE(tackleRisksFoul(m, v));
+}
+
+TEST(TeamBrain, TacklesTheDribblerWhenTheBallIsInReach) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // An opponent has the ball 1.2 m in front of our centre back, coming at him.
+    auto v = playOnView(m, 3, {-35.0, 0.0}, {-33.8, 0.0});
+    v.self.body_rad = 0.0;
+    auto o = player(9, {-33.2, 0.0});
+    o.body_rad = geom::kPi;
+    v.opponents.push_back(o);
+    const auto a = brain.decide(v);
+    ASSERT_TRUE(is<physics::Tackle>(a)) << a.intent;
+    EXPECT_EQ(a.intent, "tackle");
+    // The ball goes away from our goal.
+    const auto t = chooseTackle(m, v, 0.8, true);
+    ASSERT_TRUE(t);
+    EXPECT_GT(t->ball_vel.x, 0.0);
+    // Not when the ball would be ours anyway (nobody else near it).
+    auto brain2 = makeBrain(m);
+    v.opponents[0].pos = {-20.0, 10.0};
+    EXPECT_FALSE(is<physics::Tackle>(brain2.decide(v)));
+}
+
+TEST(TeamBrain, TheFirstToTheBlockPointPressesTheDribbler) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // The opponent has the ball at (-20, 5); we are 8 m away, goal-side, a teammate further.
+    auto v = playOnView(m, 6, {-27.0, 3.0}, {-20.0, 5.0});
+    v.self.body_rad = 0.0;
+    v.opponents.push_back(player(10, {-19.6, 5.0}));
+    v.teammates.push_back(player(3, {-40.0, -5.0}));
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "press");
+    // Between the ball and our goal: the point we run to.
+    const Vec2 block = blockPoint({-20.0, 5.0}, 1.2);
+    EXPECT_LT(block.x, -20.0);
+    EXPECT_NEAR((block - Vec2{-20.0, 5.0}).norm(), 1.2, 1e-9);
+    // A teammate already standing there presses instead; we do something else.
+    auto brain2 = makeBrain(m);
+    v.teammates.push_back(player(4, block));
+    EXPECT_NE(brain2.decide(v).intent, "press");
+}
+
+TEST(Defense, MarksTheOpponentsNearestOurGoalGoalSide) {
+    const auto m = defaultModel();
+    auto v = playOnView(m, 3, {-40.0, 0.0}, {-20.0, 20.0});
+    v.opponents.push_back(player(9, {-19.5, 20.0}));   // the ball holder: not marked
+    v.opponents.push_back(player(10, {-35.0, 2.0}));   // the most dangerous
+    v.opponents.push_back(player(11, {-30.0, -12.0}));
+    v.opponents.push_back(player(1, {50.0, 0.0}, true));
+    const std::vector<MarkCandidate> cands{{3, {-40.0, 0.0}}, {2, {-38.0, -12.0}}, {6, {-28.0, 8.0}}};
+    const auto marks = assignMarks(v, cands, 0, -10.0, 18.0);
+    ASSERT_EQ(marks.size(), 2u);
+    EXPECT_EQ(marks[0].marker, 3);
+    EXPECT_EQ(marks[0].opponent, 1);
+    EXPECT_EQ(marks[1].marker, 2);
+    EXPECT_EQ(marks[1].opponent, 2);
+    // Goal-side: nearer our goal than the opponent, 1.5 m off.
+    EXPECT_LT((marks[0].point - Vec2{-52.5, 0.0}).norm(), (Vec2{-35.0, 2.0} - Vec2{-52.5, 0.0}).norm());
+    EXPECT_NEAR((marks[0].point - Vec2{-35.0, 2.0}).norm(), 1.5, 1e-9);
+}
+
+TEST(Goalie, GuardPointStaysOnTheShotAngleBisector) {
+    const double hw = 7.01;
+    // A central ball: on the goal's axis, out of the goal but at most 5 m.
+    const Vec2 c = goalieGuardPoint({-30.0, 0.0}, hw);
+    EXPECT_NEAR(c.y, 0.0, 1e-9);
+    EXPECT_GT(c.x, -52.0);
+    EXPECT_LE(c.x, -47.5 + 1e-9);
+    // The point is equally far from both ball-post lines (the bisector), for a ball off-centre.
+    const Vec2 b{-40.0, 12.0};
+    const Vec2 g = goalieGuardPoint(b, hw);
+    auto distToLine = [](Vec2 p, Vec2 a, Vec2 q) {
+        const Vec2 d = (q - a) / (q - a).norm();
+        return std::abs((p - a).cross(d));
+    };
+    EXPECT_NEAR(distToLine(g, b, {-52.5, -hw}), distToLine(g, b, {-52.5, hw}), 1e-6);
+    EXPECT_GT(g.y, 0.0);
+    EXPECT_LE(g.y, hw);
+    // A ball level with the goal line at the side: at the near post.
+    const Vec2 s = goalieGuardPoint({-52.3, 20.0}, hw);
+    EXPECT_GT(s.y, 5.0);
+    EXPECT_LT(s.x, -51.0);
+}
+
+TEST(Goalie, RunsToTheSavePointOfABallRollingIn) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // A shot from 20 m towards the far post; the goalie stands in the middle, facing the ball.
+    auto v = playOnView(m, 1, {-50.0, 0.0}, {-32.0, 4.0}, {-2.5, -0.8});
+    v.self.body_rad = 0.0;
+    v.opponents.push_back(player(9, {-31.0, 4.5}));
+    const auto crossing = crossesOurGoal(BallPath{v.ball.pos, v.ball.vel}, 0.94, 7.01, 1.0, 50);
+    ASSERT_TRUE(crossing);
+    EXPECT_LT(crossing->y, 0.0);
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "goalie_save");
+    ASSERT_TRUE(is<physics::Dash>(a));  // no turn: the ball stays in view
+    // The save point is on the ball's path, in front of the goal.
+    ReachModel reach(m);
+    Mover me;
+    me.pos = v.self.pos;
+    me.body_rad = 0.0;
+    const auto save = savePoint(reach, me, BallPath{v.ball.pos, v.ball.vel}, 1.1, crossing->cycle);
+    ASSERT_TRUE(save);
+    EXPECT_GT(save->point.x, -52.5);
+    EXPECT_LT(std::abs(save->point.y), 7.01);
+    // Without the save the goalie would only walk back to its guard point; a ball on that
+    // path then goes in past it.
+    EXPECT_GT((save->point - goalieGuardPoint(v.ball.pos, 7.01)).norm(), 0.5);
+    // A ball going wide is not chased as a shot.
+    EXPECT_FALSE(crossesOurGoal(BallPath{{-32.0, 4.0}, {-2.5, 2.0}}, 0.94, 7.01, 1.0, 50));
+}
+
+TEST(Goalie, CatchesATeammatesBallOnlyWhenItWouldGoIn) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // A teammate kicks the ball towards our goal; it passes the goalie just out of kick reach.
+    auto v = playOnView(m, 1, {-50.0, 0.0}, {-44.0, 0.0});
+    v.teammates.push_back(player(3, {-43.6, 0.0}));
+    brain.decide(v);
+    ++v.time;
+    v.ball.pos = {-46.0, 1.0};
+    v.ball.vel = {-1.6, -0.05};
+    brain.decide(v);
+    ++v.time;
+    v.ball.pos = {-49.2, 0.8};  // 1.13 m away: catchable, not kickable
+    v.ball.vel = {-1.5, -0.05};
+    v.teammates[0].pos = {-40.0, 0.0};
+    const auto a = brain.decide(v);
+    EXPECT_TRUE(is<physics::Catch>(a)) << a.intent;
+}
+
+TEST(Goalie, FacesTheFieldWhenItHasLostTheBall) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 1, {-51.0, 10.0}, {-51.0, 12.0});
+    v.self.body_rad = geom::degToRad(110.0);
+    v.ball.age = 8;
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "goalie_look");
+    ASSERT_TRUE(is<physics::Turn>(a));
+    EXPECT_LT(std::get<physics::Turn>(a.body).moment_deg, 0.0);
+}
+
+TEST(Movement, OmniDashMovesSidewaysWithoutTurning) {
+    const auto m = defaultModel();
+    SelfView self;
+    self.pos = {0.0, 0.0};
+    self.body_rad = 0.0;
+    // 1.5 m to the left of the body (negative y): a dash at about -90 degrees.
+    const auto cmd = omniDashTo(m, self, {0.0, -1.5}, 0.2, 100.0);
+    ASSERT_TRUE(std::holds_alternative<physics::Dash>(cmd));
+    EXPECT_LE(std::get<physics::Dash>(cmd).dir_deg, -45.0);
+    EXPECT_GE(std::get<physics::Dash>(cmd).dir_deg, -90.0);
+    // Within tolerance: nothing.
+    EXPECT_TRUE(std::holds_alternative<physics::NoCommand>(omniDashTo(m, self, {0.1, 0.0}, 0.2, 100.0)));
+    // goTo would turn first.
+    EXPECT_TRUE(std::holds_alternative<physics::Turn>(goTo(m, self, {0.0, -1.5}, 0.2, 100.0)));
+}
+
+TEST(Movement, DashPowerFollowsEffortStaminaAndCapacity) {
+    const auto m = defaultModel();
+    SelfView self;
+    self.stamina = 8000.0;
+    EXPECT_EQ(dashPowerFor(m, self, Effort::Sprint), 100.0);
+    const double normal = dashPowerFor(m, self, Effort::Normal);
+    EXPECT_LT(normal, 100.0);
+    EXPECT_GT(normal, m.types[0].stamina_inc_max);
+    EXPECT_LT(dashPowerFor(m, self, Effort::Recover), m.types[0].stamina_inc_max);
+    // Nearly exhausted: even a sprint only spends what comes back.
+    self.stamina = 2500.0;
+    EXPECT_LE(dashPowerFor(m, self, Effort::Sprint), m.types[0].stamina_inc_max);
+    // Capacity running out for the rest of the half: shorter sprints, slower positioning.
+    self.stamina = 8000.0;
+    self.stamina_budget = 10.0;
+    EXPECT_LT(dashPowerFor(m, self, Effort::Sprint), 100.0);
+    EXPECT_LT(dashPowerFor(m, self, Effort::Normal), normal);
+}
+
+TEST(TeamBrain, EstimatesTheStaminaCapacitySpent) {
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    // A player far from the ball, stamina below the maximum: every cycle it recovers
+    // stamina_inc_max, which comes out of the capacity.
+    auto v = playOnView(m, 9, {20.0, -20.0}, {-30.0, 10.0});
+    v.self.stamina = 6000.0;
+    for (int i = 0; i < 10; ++i) {
+        brain.decide(v);
+        ++v.time;
+        v.self.stamina += m.types[0].stamina_inc_max - brain.memory().last_dash_cost;
+    }
+    EXPECT_NEAR(brain.memory().capacity_used, 9 * m.types[0].stamina_inc_max, 1e-6);
+}
+
+}  // namespace
+}  // namespace rc2d::team
