@@ -129,8 +129,9 @@ TeamAction goalieDecision(const Cycle& c) {
         if (auto save = savePoint(c.reach, me, path, me.reach_radius, crossing->cycle)) {
             return goalieMove(c, save->point, 0.3, 100.0, true, "goalie_save");
         }
-        // Too late for a clean save: to the crossing point, it may still hit us.
-        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, true, "goalie_dive");
+        // Too late for a clean save by the estimate: run for the crossing point anyway (turning
+        // first if the body points across the run), the ball may still hit us.
+        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, crossing->cycle <= 2, "goalie_dive");
     }
     if (c.race.self_is_fastest_mate && c.race.self) {
         const Vec2 meet = path.at(*c.race.self, c.reach.ballDecay());

@@ -102,6 +102,18 @@ std::optional<int> KickPlanner::opponentsReach(const TeamView& v, const BallPath
     return best;
 }
 
+std::optional<int> KickPlanner::teammatesReach(const TeamView& v, const BallPath& path,
+                                               int horizon) const {
+    std::optional<int> best;
+    for (const auto& tm : v.teammates) {
+        if (tm.goalie || tm.unum == v.self.unum || tm.age > 8) continue;
+        Mover m = moverOf(*reach_, tm, false);
+        const auto t = reach_->cyclesToBall(m, path, best ? std::min(*best, horizon) : horizon);
+        if (t && (!best || *t < *best)) best = t;
+    }
+    return best;
+}
+
 bool KickPlanner::fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const {
     for (const auto& o : v.opponents) {
         if (o.goalie) continue;
@@ -249,7 +261,7 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
             if (!mine) continue;
             const auto opp = opponentsReach(v, path, *mine + 5, o.opponent_extra_radius);
             const int margin = opp ? *opp - (*mine + 1) : 20;
-            if (margin < 2) continue;
+            if (margin < 3) continue;
             auto plan = planFor(v, path.at(*mine + 1, decay), speed, KickKind::Dribble);
             if (!plan) continue;
             plan->margin = margin;
@@ -263,20 +275,28 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
 }
 
 KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
+    // A hard kick away from our goal, aimed where a teammate gets the ball before them if there
+    // is such a direction (a long pass into a zone), else where they need longest.
     KickPlan best;
     bool have = false;
     const Vec2 goal{o.goal_x, 0.0};
     const double to_goal = (goal - v.ball.pos).angleRad();
-    for (int k = -5; k <= 5; ++k) {
-        const double dir = geom::normalizeRad(to_goal + geom::degToRad(15.0 * k));
+    const bool own_half = v.ball.pos.x < 0.0;
+    for (int k = -8; k <= 8; ++k) {
+        const double dir = geom::normalizeRad(to_goal + geom::degToRad(11.25 * k));
         const double s = maxSpeedTowards(v.self, v.ball, dir);
         if (s < 0.3) continue;
         const BallPath path{v.ball.pos, Vec2::polar(s, dir)};
-        const auto opp = opponentsReach(v, path, kHorizon, 0.0);
+        const auto opp = opponentsReach(v, path, kHorizon, 0.5);
         const int t_opp = opp ? *opp : kHorizon + 10;
+        const auto mate = teammatesReach(v, path, std::min(t_opp, kHorizon));
         const Vec2 end = path.at(std::min(t_opp, 30), reach_->ballDecay());
-        double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x - 0.3 * std::abs(k);
-        if (!insidePitch(end, 0.0)) score -= 8.0;  // a throw-in for them
+        double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x - 0.2 * std::abs(k);
+        if (mate && *mate < t_opp) score += 15.0 + 0.2 * end.x;
+        // Never back across our own goal mouth.
+        if (end.x < -40.0 && std::abs(end.y) < 20.0) score -= 30.0;
+        // Out of play: a throw-in in our half is almost as bad as losing it there.
+        if (!insidePitch(end, 0.0)) score -= own_half ? 4.0 : 8.0;
         auto plan = planFor(v, v.ball.pos + Vec2::polar(20.0, dir), s, KickKind::Clear);
         if (!plan) continue;
         plan->score = score;
@@ -301,7 +321,12 @@ KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
 KickPlan KickPlanner::choose(const TeamView& v, const KickOptions& o) const {
     if (auto s = bestShot(v, o)) return *s;
     const auto pass = bestPass(v, o);
-    const auto drib = bestDribble(v, o);
+    // In our own third a lost ball is a chance for them: only a clearly safe pass, else clear.
+    if (v.ball.pos.x < -20.0) {
+        if (pass && pass->margin >= 3 && pass->target.x > v.ball.pos.x - 3.0) return *pass;
+        return clearance(v, o);
+    }
+    const auto drib = o.allow_dribble ? bestDribble(v, o) : std::nullopt;
     if (pass && drib) {
         // A dribble only beats a pass that gains little ground.
         const double pass_gain = pass->target.x - v.ball.pos.x;

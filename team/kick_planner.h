@@ -28,10 +28,12 @@ struct KickPlan {
 struct KickOptions {
     double goal_x = 52.5;          ///< m, the goal line we attack (own frame; -52.5 in some
                                    ///< penalty shoot-outs)
-    double opponent_extra_radius = 0.5;  ///< m added to opponents' reach: belief errors
-    int pass_safety_cycles = 1;    ///< receiver must be this many cycles before opponents
+    double opponent_extra_radius = 1.0;  ///< m added to opponents' reach: belief errors and
+                                         ///< their unknown velocities
+    int pass_safety_cycles = 2;    ///< receiver must be this many cycles before opponents
     double offside_x = 52.5;       ///< m, receivers beyond this are offside (own frame)
     bool allow_shoot = true;       ///< false in indirect free kicks
+    bool allow_dribble = true;     ///< false in set plays: the taker may not touch it again
     bool ball_must_leave_penalty_area = false;  ///< goal kicks
     double close_shot_dist = 18.0;  ///< m from the goal centre: shoot if only the goalie can
                                     ///< reach the shot
@@ -67,6 +69,9 @@ public:
     /// Earliest cycle any opponent reaches the path (extra radius added), nullopt if none.
     std::optional<int> opponentsReach(const TeamView& v, const BallPath& path, int horizon,
                                       double extra_radius) const;
+
+    /// Earliest cycle a teammate (not self, not our goalie) reaches the path, nullopt if none.
+    std::optional<int> teammatesReach(const TeamView& v, const BallPath& path, int horizon) const;
 
 private:
     /// True when an opponent other than the goalie reaches the path within horizon.

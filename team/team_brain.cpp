@@ -255,6 +255,8 @@ KickOptions kickOptions(const Cycle& c) {
         o.allow_shoot = false;
     }
     if (ours && m == PlayMode::KickOff) o.offside_x = 0.0;
+    // A set-play taker who dribbles touches the ball twice (free_kick_fault).
+    if (!isPlayOn(m)) o.allow_dribble = false;
     return o;
 }
 
