@@ -310,7 +310,6 @@ TeamAction position(const Cycle& c, Vec2 target, std::string_view intent) {
     // Hurry back when the slot is behind us and the ball is in our half (the goal-side run
     // that stops counter-attacks); otherwise move at a pace the stamina can keep up.
     const bool recovering = target.x < v.self.pos.x - 5.0 && v.ball.pos.x < v.self.pos.x;
-    const double dist = (target - v.self.pos).norm();
     const Effort e = recovering ? Effort::Sprint : Effort::Normal;
     // Slots far from the ball need not be exact (helios-base's distance threshold): fewer
     // dashes, more stamina for the runs that matter.
@@ -425,17 +424,25 @@ TeamAction playOnField(const Cycle& c) {
     const int self_t = r.self.value_or(99);
     const int mate_t = r.best_mate.value_or(99);
     const int opp_t = r.best_opp.value_or(99);
-    // Chase (helios-base's rule): very close, or the team's fastest and not hopelessly late.
-    if (self_t <= 2 && mate_t > 0) return intercept(c);
-    if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
+    // Chase (helios-base's rule): very close, or the team's fastest and not hopelessly late;
+    // but a ball an opponent already controls is not a loose ball: that is pressing.
+    const bool they_control = opp_t == 0;
+    if (!they_control) {
+        if (self_t <= 2 && mate_t > 0) return intercept(c);
+        if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
+    }
 
-    const bool their_ball = opp_t < std::min(self_t, mate_t);
+    const bool their_ball = opp_t < std::min(self_t, mate_t) || they_control;
     if (their_ball) {
         // Press: the first of us to the point between the ball (where they get it) and our
-        // goal blocks the way and tackles from there.
+        // goal blocks the way; once close, straight at the ball, where the tackle comes from.
         const Vec2 at = BallPath{v.ball.pos, v.ball.vel}.at(std::min(opp_t, 20), c.reach.ballDecay());
         const Vec2 block = blockPoint(at, 1.2);
-        if (firstTo(c, block)) return moveToward(c, block, 0.5, Effort::Sprint, "press");
+        if (firstTo(c, block)) {
+            const double d_ball = (v.ball.pos - v.self.pos).norm();
+            const Vec2 target = d_ball < 3.5 ? v.ball.pos + v.ball.vel : block;
+            return moveToward(c, target, 0.3, Effort::Sprint, "press");
+        }
         // A second man closes in near our goal.
         if (at.x < -30.0 && r.self && *r.self <= mate_t + 3) {
             return moveToward(c, blockPoint(at, 3.5), 0.7, Effort::Sprint, "press2");

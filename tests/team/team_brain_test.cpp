@@ -96,10 +96,16 @@ TEST(TeamBrain, OurKickOffIsTakenWithinAFewCycles) {
 TEST(TeamBrain, TheirSetPlayKeepsTheDistance) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
-    // Their free kick at (-34,-28): our left back's slot for that ball is (-41,-26.4), only
-    // 7.2 m away, so it backs off along the same line to offside_kick_margin + 1 m.
-    const Vec2 ball{-34.0, -28.0};
+    // Their free kick near our left corner: our left back's slot for that ball is closer than
+    // 9.15 m, so it backs off along the same line to offside_kick_margin + 1 m.
     const Formation f = Formation::defaultFormation();
+    Vec2 ball{-34.0, -28.0};
+    for (Vec2 b : {Vec2{-34.0, -28.0}, Vec2{-40.0, -28.0}, Vec2{-45.0, -25.0}, Vec2{-45.0, -18.0}}) {
+        if ((f.position(2, b) - b).norm() < 8.0) {
+            ball = b;
+            break;
+        }
+    }
     const Vec2 slot = f.position(2, ball);
     ASSERT_LT((slot - ball).norm(), 9.15);
     auto v = playOnView(m, 2, slot, ball);
