@@ -318,7 +318,35 @@ KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
     return best;
 }
 
+std::optional<physics::Kick> KickPlanner::prepareKick(const TeamView& v) const {
+    const auto& model = reach_->model();
+    const auto& t = typeOf(model, v.self.type_index);
+    // Next cycle we are at pos + vel (no dash); the ball should rest there, in front.
+    const Vec2 me_next = v.self.pos + v.self.vel;
+    const double front = t.player_size + model.server.ball_size + 0.2;
+    const Vec2 spot = me_next + Vec2::polar(front, v.self.body_rad);
+    // The ball reaches spot after one step: vel_after = spot - pos (then decays).
+    return kickFor(v.self, v.ball, spot - v.ball.pos);
+}
+
 KickPlan KickPlanner::choose(const TeamView& v, const KickOptions& o) const {
+    KickPlan p = chooseOneKick(v, o);
+    if ((p.kind == KickKind::Shoot || p.kind == KickKind::Clear) && p.first_speed < 1.8) {
+        bool pressed = false;
+        for (const auto& op : v.opponents) {
+            if ((op.pos - v.ball.pos).norm() < 3.5) pressed = true;
+        }
+        if (!pressed) {
+            if (auto k = prepareKick(v)) {
+                p.command = *k;
+                p.prepare = true;
+            }
+        }
+    }
+    return p;
+}
+
+KickPlan KickPlanner::chooseOneKick(const TeamView& v, const KickOptions& o) const {
     if (auto s = bestShot(v, o)) return *s;
     const auto pass = bestPass(v, o);
     // In our own third a lost ball is a chance for them: a pass that does not come back

@@ -21,6 +21,7 @@ struct KickPlan {
     int receiver = 0;          ///< unum for passes, 0 otherwise
     int margin = 0;            ///< cycles the nearest opponent is later than us (big = safe)
     double score = 0.0;        ///< higher is better, comparable within one kind
+    bool prepare = false;      ///< command only readies the ball for the kick next cycle
     physics::Kick command;
 };
 
@@ -63,8 +64,14 @@ public:
     std::optional<KickPlan> bestDribble(const TeamView& v, const KickOptions& o) const;
     /// A hard kick away from danger (always possible unless the ball is not kickable).
     KickPlan clearance(const TeamView& v, const KickOptions& o) const;
-    /// The plan the player carries out: shoot, else pass, else dribble, else clear.
+    /// The plan the player carries out: shoot, else pass, else dribble, else clear. A shot or
+    /// clearance that one kick can only make slow (the ball sits badly) becomes a preparing
+    /// kick first when no opponent is near (see prepareKick), as multi-step kicks do.
     KickPlan choose(const TeamView& v, const KickOptions& o) const;
+
+    /// A soft kick that puts the ball just in front of the player's next position, where the
+    /// next kick has the full kick rate; nullopt when one kick cannot do it.
+    std::optional<physics::Kick> prepareKick(const TeamView& v) const;
 
     /// Earliest cycle any opponent reaches the path (extra radius added), nullopt if none.
     std::optional<int> opponentsReach(const TeamView& v, const BallPath& path, int horizon,
@@ -74,6 +81,7 @@ public:
     std::optional<int> teammatesReach(const TeamView& v, const BallPath& path, int horizon) const;
 
 private:
+    KickPlan chooseOneKick(const TeamView& v, const KickOptions& o) const;
     /// True when an opponent other than the goalie reaches the path within horizon.
     bool fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const;
     std::optional<KickPlan> planFor(const TeamView& v, Vec2 target, double speed,

@@ -329,6 +329,8 @@ TeamAction moveToward(const Cycle& c, Vec2 target, double tolerance, Effort effo
 TeamAction playBall(const Cycle& c, const KickOptions& o) {
     const KickPlan plan = c.planner.choose(c.v, o);
     c.memory.last_touch_ours = true;
+    if (plan.prepare) return {plan.command, "kick_prepare"};
+    if (plan.kind != KickKind::Dribble) c.memory.last_kick_time = c.v.time;
     switch (plan.kind) {
         case KickKind::Shoot: return {plan.command, "shoot"};
         case KickKind::Pass: return {plan.command, "pass"};
@@ -412,9 +414,14 @@ std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
 TeamAction playOnField(const Cycle& c) {
     const auto& v = c.v;
     const bool banned = v.time < c.memory.setplay_kick_time + kSetPlayTouchBan;
-    if (c.kickable) return playBall(c, kickOptions(c));
+    // The ball we passed or shot last cycle may still be in reach: let it go, a second
+    // touch only spoils the kick (its velocity belief is a cycle old).
+    const bool just_kicked = v.time == c.memory.last_kick_time + 1 && v.ball.vel.norm() > 0.7 &&
+                             v.ball.vel.dot(v.ball.pos - v.self.pos) > 0.0;
+    if (c.kickable && !just_kicked) return playBall(c, kickOptions(c));
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
     if (banned && (v.ball.pos - v.self.pos).norm() < 3.0) return faceBall(c);
+    if (just_kicked) return faceBall(c);
     const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos));
     // An old belief is good enough for the formation, not for chasing or pressing.
     if (v.ball.age > kMaxChaseBallAge) return position(c, slot, "formation");
