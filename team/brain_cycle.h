@@ -35,6 +35,7 @@ struct Cycle {
     BrainMemory& memory;
     skills::InterceptPolicy* intercept;
     ReachSummary race;
+    Situation situation = Situation::Defence;  ///< which formation set the slots come from
     double offside_x = 0.0;
     bool kickable = false;
     bool catchable = false;  ///< goalie only: ball inside the reliable catch area

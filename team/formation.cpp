@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -77,42 +78,49 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
             return roleErr(i, "pair " + std::to_string(p) + " does not pair back");
         }
     }
-    const auto* samples = doc["sample"].as_array();
-    if (!samples || samples->size() < 3) return std::string("formation: need at least 3 [[sample]]");
-    for (size_t s = 0; s < samples->size(); ++s) {
-        const std::string where = "sample " + std::to_string(s + 1);
-        const auto* t = (*samples)[s].as_table();
-        if (!t) return where + ": not a table";
-        FormationSample fs;
-        auto b = readVec((*t)["ball"].node(), where + ": 'ball'");
-        if (auto* err = std::get_if<std::string>(&b)) return *err;
-        fs.ball = std::get<Vec2>(b);
-        const auto* pos = (*t)["pos"].as_array();
-        if (!pos || pos->size() != 11) return where + ": 'pos' must hold 11 [x, y] pairs";
-        for (size_t i = 0; i < 11; ++i) {
-            auto p = readVec(pos->get(i), where + ": pos " + std::to_string(i + 1));
-            if (auto* err = std::get_if<std::string>(&p)) return *err;
-            fs.slots[i] = std::get<Vec2>(p);
+    for (const auto& [key, dst, required] :
+         {std::tuple<const char*, SampleSet*, bool>{"sample", &f.defence_, true},
+          {"attack", &f.attack_, false}}) {
+        const auto* samples = doc[key].as_array();
+        if (!samples && !required) continue;
+        if (!samples || samples->size() < 3) {
+            return "formation: need at least 3 [[" + std::string(key) + "]]";
         }
-        f.samples_.push_back(fs);
-        if (mirror && fs.ball.y > 1e-9) {
-            FormationSample m;
-            m.ball = {fs.ball.x, -fs.ball.y};
+        for (size_t s = 0; s < samples->size(); ++s) {
+            const std::string where = std::string(key) + " " + std::to_string(s + 1);
+            const auto* t = (*samples)[s].as_table();
+            if (!t) return where + ": not a table";
+            FormationSample fs;
+            auto b = readVec((*t)["ball"].node(), where + ": 'ball'");
+            if (auto* err = std::get_if<std::string>(&b)) return *err;
+            fs.ball = std::get<Vec2>(b);
+            const auto* pos = (*t)["pos"].as_array();
+            if (!pos || pos->size() != 11) return where + ": 'pos' must hold 11 [x, y] pairs";
             for (size_t i = 0; i < 11; ++i) {
-                const Vec2 q = fs.slots[static_cast<size_t>(f.roles_[i].pair - 1)];
-                m.slots[i] = {q.x, -q.y};
+                auto p = readVec(pos->get(i), where + ": pos " + std::to_string(i + 1));
+                if (auto* err = std::get_if<std::string>(&p)) return *err;
+                fs.slots[i] = std::get<Vec2>(p);
             }
-            f.samples_.push_back(m);
+            dst->samples.push_back(fs);
+            if (mirror && fs.ball.y > 1e-9) {
+                FormationSample m;
+                m.ball = {fs.ball.x, -fs.ball.y};
+                for (size_t i = 0; i < 11; ++i) {
+                    const Vec2 q = fs.slots[static_cast<size_t>(f.roles_[i].pair - 1)];
+                    m.slots[i] = {q.x, -q.y};
+                }
+                dst->samples.push_back(m);
+            }
         }
+        std::vector<Vec2> balls;
+        for (const auto& s : dst->samples) balls.push_back(s.ball);
+        auto tri = std::make_shared<const Delaunay>(balls);
+        if (!tri->valid()) {
+            return "formation: the [[" + std::string(key) +
+                   "]] ball positions cannot be triangulated (duplicates, or all on one line)";
+        }
+        dst->triangulation = std::move(tri);
     }
-    std::vector<Vec2> balls;
-    for (const auto& s : f.samples_) balls.push_back(s.ball);
-    auto tri = std::make_shared<const Delaunay>(balls);
-    if (!tri->valid()) {
-        return std::string("formation: the sample ball positions cannot be triangulated "
-                           "(duplicates, or all on one line)");
-    }
-    f.triangulation_ = std::move(tri);
     return f;
 }
 
@@ -130,11 +138,12 @@ const Role& Formation::role(int unum) const {
     return roles_[static_cast<size_t>(std::clamp(unum, 1, 11) - 1)];
 }
 
-std::array<Vec2, 11> Formation::positions(Vec2 ball) const {
+std::array<Vec2, 11> Formation::positions(Vec2 ball, Situation sit) const {
     std::array<Vec2, 11> out{};
-    const auto w = triangulation_->weights(ball);
+    const SampleSet& set = this->set(sit);
+    const auto w = set.triangulation->weights(ball);
     for (int k = 0; k < 3; ++k) {
-        const auto& s = samples_[static_cast<size_t>(w.index[static_cast<size_t>(k)])];
+        const auto& s = set.samples[static_cast<size_t>(w.index[static_cast<size_t>(k)])];
         const double wk = w.weight[static_cast<size_t>(k)];
         for (size_t i = 0; i < 11; ++i) out[i] += s.slots[i] * wk;
     }
@@ -145,8 +154,8 @@ std::array<Vec2, 11> Formation::positions(Vec2 ball) const {
     return out;
 }
 
-Vec2 Formation::position(int unum, Vec2 ball) const {
-    return positions(ball)[static_cast<size_t>(std::clamp(unum, 1, 11) - 1)];
+Vec2 Formation::position(int unum, Vec2 ball, Situation sit) const {
+    return positions(ball, sit)[static_cast<size_t>(std::clamp(unum, 1, 11) - 1)];
 }
 
 Vec2 Formation::kickoffPosition(int unum) const {

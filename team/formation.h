@@ -31,6 +31,12 @@ struct FormationSample {
     std::array<Vec2, 11> slots;  ///< m, own frame, slot i for unum i+1
 };
 
+/// Which sample set a formation position is taken from.
+enum class Situation {
+    Defence,  ///< the opponents have or get the ball ([[sample]])
+    Attack,   ///< we have or get the ball ([[attack]]; the [[sample]] set when there is none)
+};
+
 /// A formation: eleven roles and a set of samples (ball position -> eleven slots). The slots for
 /// any ball position are interpolated inside the Delaunay triangle of sample ball positions
 /// that contains it (at the nearest hull point outside), as helios-base's formations-dt do.
@@ -46,19 +52,29 @@ public:
     /// The role of a uniform number 1..11 (clamped).
     const Role& role(int unum) const;
     /// Where the slot of `unum` should be for a ball at `ball` (own frame, m).
-    Vec2 position(int unum, Vec2 ball) const;
+    Vec2 position(int unum, Vec2 ball, Situation s = Situation::Defence) const;
     /// All eleven slots for a ball at `ball` (own frame, m).
-    std::array<Vec2, 11> positions(Vec2 ball) const;
+    std::array<Vec2, 11> positions(Vec2 ball, Situation s = Situation::Defence) const;
     /// The kick-off position of `unum` (own frame, m, always in our half).
     Vec2 kickoffPosition(int unum) const;
     const std::string& name() const { return name_; }
-    const std::vector<FormationSample>& samples() const { return samples_; }
+    /// The samples of one situation, mirrored ones included.
+    const std::vector<FormationSample>& samples(Situation s = Situation::Defence) const {
+        return set(s).samples;
+    }
 
 private:
+    struct SampleSet {
+        std::vector<FormationSample> samples;
+        std::shared_ptr<const Delaunay> triangulation;
+    };
+    const SampleSet& set(Situation s) const {
+        return s == Situation::Attack && !attack_.samples.empty() ? attack_ : defence_;
+    }
     std::string name_;
     std::array<Role, 11> roles_{};
-    std::vector<FormationSample> samples_;
-    std::shared_ptr<const Delaunay> triangulation_;
+    SampleSet defence_;
+    SampleSet attack_;
 };
 
 }  // namespace rc2d::team

@@ -106,7 +106,7 @@ TeamAction setPlayDecision(const Cycle& c) {
         if (!goalie_kick && !goalie_holds && takerUnum(c) == v.self.unum) {
             return takeKick(c, c.options.setplay_wait_cycles);
         }
-        Vec2 slot = c.formation.position(v.self.unum, v.ball.pos);
+        Vec2 slot = c.formation.position(v.self.unum, v.ball.pos, Situation::Attack);
         // Give the taker a free option: nobody stands on the ball.
         if ((slot - v.ball.pos).norm() < 5.0) {
             const Vec2 d = slot - v.ball.pos;

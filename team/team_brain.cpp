@@ -142,10 +142,24 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
     }
 
     detail::Cycle c{v,        *model_, reach_, planner_, formation_, options_,
-                    mem,      intercept_.get(), {},   0.0,       false, false};
+                    mem,      intercept_.get(), {}, Situation::Defence, 0.0, false, false};
     const int ban_until = mem.setplay_kick_time + kSetPlayTouchBan;
     c.race = detail::computeRace(v, reach_, v.time < ban_until ? ban_until : -1);
     c.offside_x = offsideLineX(v);
+    // Whose ball: ours when one of us gets there first; a change needs a clear margin, so the
+    // team does not flip between its two shapes on every estimate.
+    {
+        const int ours_t = std::min(c.race.self.value_or(99), c.race.best_mate.value_or(99));
+        const int opp_t = c.race.best_opp.value_or(99);
+        if (isSetPlay(v.mode.mode) || v.mode.mode == PlayMode::KickOff) {
+            mem.situation = ourRestart(c) ? Situation::Attack : Situation::Defence;
+        } else if (ours_t + 2 <= opp_t) {
+            mem.situation = Situation::Attack;
+        } else if (opp_t + 1 <= ours_t) {
+            mem.situation = Situation::Defence;
+        }
+        c.situation = mem.situation;
+    }
     const double kickable = reach_.reachRadius(moverOf(v.self));
     const double dist_ball = (v.ball.pos - v.self.pos).norm();
     c.kickable = v.ball.known && v.ball.age <= 1 && dist_ball <= kickable - 0.03;
@@ -422,7 +436,7 @@ TeamAction playOnField(const Cycle& c) {
     if (!v.ball.known || v.ball.age > c.options.max_ball_age) return faceBall(c);
     if (banned && (v.ball.pos - v.self.pos).norm() < 3.0) return faceBall(c);
     if (just_kicked) return faceBall(c);
-    const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos));
+    const Vec2 slot = adjustedSlot(c, c.formation.position(v.self.unum, v.ball.pos, c.situation));
     // An old belief is good enough for the formation, not for chasing or pressing.
     if (v.ball.age > kMaxChaseBallAge) return position(c, slot, "formation");
     if (auto t = tackleIfWorth(c)) return *t;

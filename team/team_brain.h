@@ -34,6 +34,7 @@ struct BrainMemory {
     bool have_prev_ball = false;
     Vec2 prev_ball_vel;
     int prev_time = -1;
+    Situation situation = Situation::Defence;  ///< last cycle's (kept unless clearly changed)
     int last_kick_time = -1000;    ///< our last kick that sent the ball away (pass, shot, clear)
     // Stamina capacity bookkeeping (the server refills it at each half's kick-off).
     int half = -1;                 ///< index of the half the estimate is for

@@ -92,6 +92,18 @@ TEST(Formation, TheBackLineDropsWithTheBallAndShiftsToItsSide) {
     EXPECT_EQ(f.role(1).kind, RoleKind::Goalie);
 }
 
+TEST(Formation, OurBallSpreadsTheTeamAndPushesItUp) {
+    const Formation& f = Formation::defaultFormation();
+    ASSERT_FALSE(f.samples(Situation::Attack).empty());
+    for (Vec2 ball : {Vec2{-30, 0}, Vec2{0, 10}, Vec2{25, -15}}) {
+        const auto d = f.positions(ball, Situation::Defence);
+        const auto a = f.positions(ball, Situation::Attack);
+        // Forwards further up, full backs wider when we have the ball.
+        for (int u : {9, 10, 11}) EXPECT_GT(a[static_cast<size_t>(u - 1)].x, d[static_cast<size_t>(u - 1)].x);
+        EXPECT_GT(std::abs(a[4].y - a[1].y), std::abs(d[4].y - d[1].y));
+    }
+}
+
 TEST(Formation, BadFilesGiveAnError) {
     auto r = Formation::fromToml("name = \"x\"\n[[role]]\nkind = \"goalie\"\n");
     ASSERT_TRUE(std::holds_alternative<std::string>(r));
