@@ -134,9 +134,15 @@ TeamAction goalieDecision(const Cycle& c) {
         return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, crossing->cycle <= 2, "goalie_dive");
     }
     if (c.race.self_is_fastest_mate && c.race.self) {
+        // Only a loose ball in our area: going for a ball an opponent dribbles takes the
+        // goalie out of the goal for the shot that follows.
         const Vec2 meet = path.at(*c.race.self, c.reach.ballDecay());
-        const bool first = !c.race.best_opp || *c.race.self + 1 < *c.race.best_opp;
-        if ((ballInOwnArea(meet) || meet.x < -40.0) && first) return intercept(c);
+        const bool first = !c.race.best_opp || *c.race.self + 2 < *c.race.best_opp;
+        bool contested = false;
+        for (const auto& o : v.opponents) {
+            if ((o.pos - v.ball.pos).norm() < 3.0) contested = true;
+        }
+        if (ballInOwnArea(meet) && first && !contested) return intercept(c);
     }
     // Hurry only when a shot may come soon and we are well off the spot.
     const bool hurry = v.ball.pos.x < -25.0 && (guard - v.self.pos).norm() > 1.5;

@@ -415,7 +415,7 @@ std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
     // A failed tackle freezes us for tackle_cycles: demand a good chance, less of one when a
     // shot is near.
     const bool danger = v.ball.pos.x < -30.0 && std::abs(v.ball.pos.y) < 22.0;
-    const double min_p = into_goal ? 0.3 : (danger ? 0.6 : 0.8);
+    const double min_p = into_goal ? 0.3 : (danger ? 0.5 : 0.75);
     if (auto t = chooseTackle(c.model, v, min_p, lost)) {
         c.memory.last_touch_ours = true;
         return TeamAction{physics::Tackle{t->dir_deg, false}, "tackle"};
@@ -460,9 +460,10 @@ TeamAction playOnField(const Cycle& c) {
         const Vec2 at = BallPath{v.ball.pos, v.ball.vel}.at(std::min(opp_t, 20), c.reach.ballDecay());
         const Vec2 block = blockPoint(at, 1.2);
         if (firstTo(c, block)) {
-            const double d_ball = (v.ball.pos - v.self.pos).norm();
-            const Vec2 target = d_ball < 3.5 ? v.ball.pos + v.ball.vel : block;
-            return moveToward(c, target, 0.3, Effort::Sprint, "press");
+            // Stay goal-side and let the dribbler come into the tackle area: running at the
+            // ball is what a dribbler goes around (matches: the shooters had passed all four
+            // defenders).
+            return moveToward(c, block, 0.3, Effort::Sprint, "press");
         }
         // A second man closes in near our goal.
         if (at.x < -30.0 && r.self && *r.self <= mate_t + 3) {

@@ -258,3 +258,31 @@ TEST(TeamBrain, EstimatesTheStaminaCapacitySpent) {
 
 }  // namespace
 }  // namespace rc2d::team
+
+namespace rc2d::team {
+namespace {
+
+TEST(Goalie, DoesNotLeaveTheGoalForABallAnOpponentDribbles) {
+    const auto m = test::defaultModel();
+    // An opponent dribbles at our goal: the ball 1.5 m ahead of him and running (his own speed
+    // is unknown to the view, so the reach model has him start from rest and the goalie
+    // "first"). The goalie guards instead of running out to it.
+    auto v = test::playOnView(m, 1, {-51.0, 3.0}, {-42.0, 8.0}, {-0.9, 0.0});
+    v.self.body_rad = 0.5;
+    auto o = test::player(9, {-40.5, 8.0});
+    o.body_rad = geom::kPi;
+    v.opponents.push_back(o);
+    auto brain = test::makeBrain(m);
+    const auto a = brain.decide(v);
+    EXPECT_NE(a.intent, "intercept");
+    EXPECT_NE(a.intent, "chase");  // the cheap model's chase (no intercept policy in tests)
+    // A loose ball in our area (nobody near): the goalie takes it.
+    auto brain2 = test::makeBrain(m);
+    v.opponents[0].pos = {-25.0, 20.0};
+    v.ball.pos = {-45.0, 4.0};
+    v.ball.vel = {0.2, 0.0};
+    EXPECT_EQ(brain2.decide(v).intent, "chase");
+}
+
+}  // namespace
+}  // namespace rc2d::team
