@@ -111,6 +111,10 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         mem.mode = v.mode;
         mem.mode_start_time = v.time;
         mem.mode_cycles = 0;
+        // A stop (referee, trainer) puts the ball somewhere new: a kick before it is not the
+        // ball's last cause any more (an offline trainer's next placement moved the ball a
+        // cycle after our kick, and the player let it go as if it had just kicked it).
+        if (v.mode.mode != PlayMode::PlayOn) mem.last_kick_time = -1000;
     } else {
         ++mem.mode_cycles;
     }

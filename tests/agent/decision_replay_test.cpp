@@ -81,7 +81,7 @@ std::string show(const physics::BodyCommand& c) {
 }
 
 struct Totals {
-    int decisions = 0;        ///< decisions replayed
+    int decisions = 0;        ///< play_on decisions replayed
     int matched_sent = 0;     ///< replayed decision == the command in the recording
     int intercept_cycles = 0; ///< play_on cycles with the ball not kickable
     int equal_to_eval = 0;
@@ -118,11 +118,16 @@ Totals replay(const std::string& path, const std::string& policy_spec) {
             if (!pending || !sent) continue;
             pending = false;
             const auto d = team.decide(wm, 0);
-            ++t.decisions;
-            EXPECT_TRUE(same(d.commands.body, *sent, 1e-9))
-                << "cycle " << wm.time() << ": replayed " << show(d.commands.body) << ", sent "
-                << show(*sent);
-            if (same(d.commands.body, *sent, 1e-9)) ++t.matched_sent;
+            // Outside play_on (the trainer placing ball and player) the recording's positioning
+            // moves came from the brain of its day, and the replay never sees the consequences
+            // of its own commands: only play_on decisions are compared with what was sent.
+            if (wm.playMode() == net::PlayMode::PlayOn) {
+                ++t.decisions;
+                EXPECT_TRUE(same(d.commands.body, *sent, 1e-9))
+                    << "cycle " << wm.time() << " [" << d.intent << "]: replayed "
+                    << show(d.commands.body) << ", sent " << show(*sent);
+                if (same(d.commands.body, *sent, 1e-9)) ++t.matched_sent;
+            }
             wm.onCommandsSent(d.commands);
             const bool episode_start = last_mode != net::PlayMode::PlayOn;
             last_mode = wm.playMode();

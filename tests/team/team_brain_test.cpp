@@ -187,6 +187,31 @@ TEST(TeamBrain, TakerDoesNotTouchTheBallTwice) {
     EXPECT_NE(a.intent, "chase");
 }
 
+TEST(TeamBrain, AKickBeforeAStopIsForgottenWhenPlayResumes) {
+    // The player shoots (play_on), the trainer (or referee) stops play and places a new ball
+    // that rolls away from the player the next cycle: it must chase, not let it go as its own
+    // kick. Without the stop the same ball is let go (the guard against a second touch).
+    const auto m = defaultModel();
+    for (const bool stop : {false, true}) {
+        auto brain = makeBrain(m);
+        auto v = playOnView(m, 9, {40.0, 2.0}, {40.5, 2.0});
+        v.opponents.push_back(player(1, {51.0, -3.0}, true));
+        ASSERT_EQ(brain.decide(v).intent, "shoot");
+        if (stop) {
+            v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+            brain.decide(v);  // time stands still while the trainer places
+            v.mode = {PlayMode::PlayOn, std::nullopt};
+        }
+        ++v.time;
+        v.opponents.clear();
+        v.ball.pos = {41.5, 2.0};
+        v.ball.vel = {1.5, 0.0};
+        const auto a = brain.decide(v);
+        const bool goes = a.intent == "intercept" || a.intent == "chase";
+        EXPECT_EQ(goes, stop) << a.intent;
+    }
+}
+
 TEST(TeamBrain, GoalieCatchesInsideItsAreaOnly) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
