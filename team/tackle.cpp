@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The tackle decision. The formulas are rcssserver 19's Player::tackle (success chance, v12+
-// acceleration) and Referee::checkFoul (when an ordinary tackle is a charge).
+// The tackle decision: physics' tackle formulas (rcssserver 19 Player::tackle: success chance,
+// v12+ acceleration) and Referee::checkFoul's rule for when an ordinary tackle is a charge.
 #include "team/tackle.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "sim/physics/formulas.h"
 
 namespace rc2d::team {
 namespace {
@@ -25,24 +27,14 @@ double kickableOf(const physics::Model& m, int idx) {
 }  // namespace
 
 double tackleProbability(const physics::Model& model, const SelfView& self, Vec2 ball) {
-    const auto& sp = model.server;
     const Vec2 rel = (ball - self.pos).rotated(-self.body_rad);
-    const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
-    if (std::abs(dist) <= 1e-5) return 0.0;
-    const double fail = std::pow(std::abs(rel.x) / dist, sp.tackle_exponent) +
-                        std::pow(std::abs(rel.y) / sp.tackle_width, sp.tackle_exponent);
+    const double fail = physics::tackleFailChance(model.server, rel, model.server.tackle_exponent);
     return std::clamp(1.0 - fail, 0.0, 1.0);
 }
 
 Vec2 tackleAccel(const physics::Model& model, const SelfView& self, Vec2 ball, double dir_deg) {
-    const auto& sp = model.server;
-    const double a = geom::degToRad(std::clamp(dir_deg, sp.minmoment, sp.maxmoment));
-    double eff = (sp.max_back_tackle_power +
-                  (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - std::abs(a) / geom::kPi)) *
-                 sp.tackle_power_rate;
     const Vec2 rel = (ball - self.pos).rotated(-self.body_rad);
-    eff *= 1.0 - 0.5 * std::abs(rel.angleRad()) / geom::kPi;
-    return Vec2::polar(eff, a + self.body_rad);
+    return physics::tackleAccel(model.server, self.body_rad, rel, dir_deg);
 }
 
 bool tackleRisksFoul(const physics::Model& model, const TeamView& own) {

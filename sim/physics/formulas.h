@@ -79,4 +79,15 @@ double kickRand(const Model& model, const PlayerState& player);
 /// slowness_on_top_for_{left,right}_team when the player is at y < 0, else 1.
 double slownessFactor(const Model& model, const PlayerState& player);
 
+/// Player::tackle's failure chance with the ball at `rel` in the tackler's body frame:
+/// (|x| / tackle_dist)^e + (|y| / tackle_width)^e, tackle_back_dist for a ball behind, `exponent`
+/// tackle_exponent (foul_exponent for a foul). 1 or more: the tackle cannot succeed (also a
+/// ball behind when tackle_back_dist is 0, the server's TACKLE_FAULT).
+double tackleFailChance(const params::ServerParams& sp, Vec2 rel, double exponent);
+
+/// The noise-free ball acceleration of a tackle towards `dir_deg` (relative to the body, clamped
+/// to [minmoment, maxmoment]) with the ball at `rel` in the body frame of a tackler whose body
+/// points at `body_rad` (v12+ tackle: power from the angle, less for a ball off the body's axis).
+Vec2 tackleAccel(const params::ServerParams& sp, double body_rad, Vec2 rel, double dir_deg);
+
 }  // namespace rc2d::physics

@@ -30,8 +30,6 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
     // Every attempt freezes the body slot for tackle_cycles.
     p.tackle_cycles = sp.tackle_cycles;
     const Vec2 rel = (ball.pos - p.pos).rotated(-p.body_rad);
-    const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
-    if (std::fabs(dist) <= 1.0e-5) return;  // TACKLE_FAULT
     double exponent = sp.tackle_exponent;
     bool foul = false;
     if (t.foul) {
@@ -44,19 +42,12 @@ void applyTackle(const Model& model, BallState& ball, std::span<PlayerState> pla
             }
         }
     }
-    const double fail = std::pow(std::fabs(rel.x) / dist, exponent) +
-                        std::pow(std::fabs(rel.y) / sp.tackle_width, exponent);
+    const double fail = tackleFailChance(sp, rel, exponent);
     if (fail >= 1.0) return;                      // TACKLE_FAULT
     if (!rng.bernoulli(1.0 - fail)) return;       // failed attempt
     if (mode == StepMode::BeforeKickOff || isStopped(mode)) return;
     if (foul) p.tackle_cycles = 0;
-    // v12+ tackle: power from the angle, reduced by the ball's angle in the body frame.
-    const double angle = std::clamp(t.dir_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
-    double eff = (sp.max_back_tackle_power +
-                  (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - std::fabs(angle) / std::numbers::pi)) *
-                 sp.tackle_power_rate;
-    eff *= 1.0 - 0.5 * (std::fabs(heading(rel)) / std::numbers::pi);
-    Vec2 accel = Vec2::polar(eff, angle + p.body_rad);
+    Vec2 accel = tackleAccel(sp, p.body_rad, rel, t.dir_deg);
     const double pos_rate = 0.5 + 0.5 * (1.0 - fail);
     const double speed_rate = 0.5 + 0.5 * (detail::len(ball.vel) / (sp.ball_speed_max * sp.ball_decay));
     const double max_rand = kickRand(model, p) * sp.tackle_rand_factor * 1.0 * (pos_rate + speed_rate);
@@ -152,3 +143,22 @@ bool applyMove(const Model& model, BallState& ball, std::span<PlayerState> playe
 }
 
 }  // namespace rc2d::physics::detail
+
+namespace rc2d::physics {
+
+double tackleFailChance(const params::ServerParams& sp, Vec2 rel, double exponent) {
+    const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
+    if (std::fabs(dist) <= 1.0e-5) return 1.0;  // TACKLE_FAULT
+    return std::pow(std::fabs(rel.x) / dist, exponent) + std::pow(std::fabs(rel.y) / sp.tackle_width, exponent);
+}
+
+Vec2 tackleAccel(const params::ServerParams& sp, double body_rad, Vec2 rel, double dir_deg) {
+    const double angle = std::clamp(dir_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
+    double eff = (sp.max_back_tackle_power +
+                  (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - std::fabs(angle) / std::numbers::pi)) *
+                 sp.tackle_power_rate;
+    eff *= 1.0 - 0.5 * (std::fabs(detail::heading(rel)) / std::numbers::pi);
+    return Vec2::polar(eff, angle + body_rad);
+}
+
+}  // namespace rc2d::physics
