@@ -49,8 +49,8 @@ physics::BodyCommand goTo(const physics::Model& m, const SelfView& self, Vec2 ta
 
 double staminaAwarePower(const physics::Model& m, const SelfView& self, double wanted) {
     const auto& t = selfType(m, self);
-    // Below effort_dec_thr * stamina_max effort and recovery start to drop for good.
-    const double low = m.server.effort_dec_thr * m.server.stamina_max + 600.0;
+    // Below that stamina effort (and soon recovery) start to drop for good.
+    const double low = params::effortDropStamina(m.server) + 600.0;
     if (self.stamina < low) return std::min(wanted, t.stamina_inc_max);
     return wanted;
 }
@@ -59,8 +59,8 @@ double dashPowerFor(const physics::Model& m, const SelfView& self, Effort effort
     const auto& t = selfType(m, self);
     const auto& sp = m.server;
     const double inc = t.stamina_inc_max;  // recovery 1 assumed (it only drops when exhausted)
-    // Effort falls below effort_dec_thr * stamina_max and never fully comes back in a half.
-    const double danger = sp.effort_dec_thr * sp.stamina_max + 400.0;
+    // Effort falls below that stamina and never fully comes back in a half.
+    const double danger = params::effortDropStamina(sp) + 400.0;
     // The capacity left for the rest of the half, per cycle, against the full recovery rate.
     const double budget = std::clamp(self.stamina_budget / std::max(inc, 1.0), 0.0, 1.0);
     switch (effort) {

@@ -50,6 +50,17 @@ inline double turnMomentFor(const PlayerType& type, double speed, double angle) 
 /// 0.25 dist_ball/kickable_margin) (Player::kick).
 double kickPowerRate(const PlayerType& type, double dir_diff_rad, double dist_ball);
 
+/// The stamina at or below which effort starts to drop (effort_dec_thr * stamina_max;
+/// Player::updateStamina), never to come back fully within a half.
+inline double effortDropStamina(const ServerParams& sp) { return sp.effort_dec_thr * sp.stamina_max; }
+
+/// The stamina at or below which recovery drops for the rest of the half (recover_dec_thr *
+/// stamina_max; Player::updateStamina).
+inline double recoveryDropStamina(const ServerParams& sp) { return sp.recover_dec_thr * sp.stamina_max; }
+
+/// The stamina at or above which effort rises again (effort_inc_thr * stamina_max).
+inline double effortRiseStamina(const ServerParams& sp) { return sp.effort_inc_thr * sp.stamina_max; }
+
 /// player_size + kickable_margin + ball_size (Player::kickableArea).
 inline double kickableArea(const ServerParams& sp, const PlayerType& type) {
     return type.player_size + type.kickable_margin + sp.ball_size;

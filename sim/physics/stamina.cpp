@@ -3,6 +3,7 @@
 // Player::updateCapacity, both at the end of every step (before_kick_off included).
 #include <algorithm>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/internal.h"
 
 namespace rc2d::physics::detail {
@@ -11,15 +12,15 @@ void updateStamina(const Model& model, PlayerState& p) {
     const auto& sp = model.server;
     const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
     // Thresholds are fractions of stamina_max; recovery never rises within a half.
-    if (p.stamina <= sp.recover_dec_thr * sp.stamina_max) {
+    if (p.stamina <= params::recoveryDropStamina(sp)) {
         if (p.recovery > sp.recover_min) p.recovery -= sp.recover_dec;
         if (p.recovery < sp.recover_min) p.recovery = sp.recover_min;
     }
-    if (p.stamina <= sp.effort_dec_thr * sp.stamina_max) {
+    if (p.stamina <= params::effortDropStamina(sp)) {
         if (p.effort > type.effort_min) p.effort -= sp.effort_dec;
         if (p.effort < type.effort_min) p.effort = type.effort_min;
     }
-    if (p.stamina >= sp.effort_inc_thr * sp.stamina_max && p.effort < type.effort_max) {
+    if (p.stamina >= params::effortRiseStamina(sp) && p.effort < type.effort_max) {
         p.effort += sp.effort_inc;
         if (p.effort > type.effort_max) p.effort = type.effort_max;
     }
