@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
 
 namespace rc2d::team {
@@ -20,8 +21,7 @@ const params::PlayerType& typeOf(const physics::Model& m, int idx) {
 }
 
 double kickableOf(const physics::Model& m, int idx) {
-    const auto& t = typeOf(m, idx);
-    return t.player_size + t.kickable_margin + m.server.ball_size;
+    return params::kickableArea(m.server, typeOf(m, idx));
 }
 
 }  // namespace
