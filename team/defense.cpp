@@ -25,6 +25,21 @@ Vec2 blockPoint(Vec2 ball, double distance) {
     return ball + to_goal / to_goal.norm() * distance;
 }
 
+std::optional<DribbleMeet> meetDribbler(const ReachModel& reach, const Mover& mover, Vec2 ball,
+                                        double dribble_speed, double ahead, int horizon) {
+    const Vec2 to_goal = kOwnGoal - ball;
+    const double length = to_goal.norm();
+    if (length < 1e-6) return std::nullopt;
+    const Vec2 u = to_goal / length;
+    // The dribbler stops short of the goal to shoot: the run ends a few metres before it.
+    const double run_max = std::max(0.0, length - ahead - 3.0);
+    for (int t = 0; t <= horizon; ++t) {
+        const Vec2 p = ball + u * (std::min(dribble_speed * t, run_max) + ahead);
+        if (reach.cyclesToPoint(mover, p, 0.5) <= t) return DribbleMeet{p, t};
+    }
+    return std::nullopt;
+}
+
 std::vector<MarkAssignment> assignMarks(const TeamView& own,
                                         const std::vector<MarkCandidate>& candidates,
                                         std::optional<int> ball_holder, double max_x,

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "team/reach_model.h"
 #include "team/team_view.h"
 
 namespace rc2d::team {
@@ -28,6 +29,19 @@ Vec2 markPoint(Vec2 opp, Vec2 ball, double distance);
 /// The point between the ball and our goal centre where a player blocks a dribbler, `distance`
 /// m from the ball. Own frame, m.
 Vec2 blockPoint(Vec2 ball, double distance);
+
+/// Where a defender meets a dribbler: the run of the ball carried towards our goal centre at
+/// `dribble_speed` m/cycle (a dribbler keeps the ball about that fast), and on it the earliest
+/// point, `ahead` m goal-side of the ball, that the mover reaches no later than the ball does.
+/// A defender behind the dribbler so runs to a point in front of him instead of alongside
+/// (where the charge rule forbids the tackle and the dribbler is faster). `t` is the cycle of
+/// the meeting; nullopt when the mover is not there first within `horizon` cycles.
+struct DribbleMeet {
+    Vec2 point;  ///< m, own frame
+    int t = 0;   ///< cycles from now
+};
+std::optional<DribbleMeet> meetDribbler(const ReachModel& reach, const Mover& mover, Vec2 ball,
+                                        double dribble_speed, double ahead, int horizon);
 
 /// Assigns markers to the opponents that threaten our goal (own frame): opponents in our half
 /// (x < max_x), nearest to our goal first, the ball holder excluded (the presser takes him);

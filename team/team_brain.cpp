@@ -59,6 +59,10 @@ std::optional<Toucher> nearestToBall(const TeamView& v, double radius) {
 // it: a second touch after a dash is a free_kick_fault (FreeKickRef::kickTaken).
 constexpr int kSetPlayTouchBan = 15;
 
+// A dribbler's pace with the ball (m/cycle; helios-base's forwards: 0.72 over a 34-cycle run)
+// and how far ahead a defender looks for a place to meet him (cycles).
+constexpr double kDribbleSpeed = 0.7;
+constexpr int kDribbleHorizon = 30;
 // Chasing, tackling and pressing need a ball seen this recently (cycles).
 constexpr int kMaxChaseBallAge = 6;
 
@@ -458,6 +462,25 @@ TeamAction playOnField(const Cycle& c) {
     }
 
     const bool their_ball = opp_t < std::min(self_t, mate_t) || they_control;
+    if (they_control && v.ball.pos.x < 15.0) {
+        // A dribbler: whoever of us meets his run towards our goal first gets in front of him
+        // (matches: a defender that ran at the ball ended up beside the dribbler for 30
+        // cycles, 1.5-2.5 m off, until the shot).
+        if (auto mine = meetDribbler(c.reach, moverOf(v.self), v.ball.pos, kDribbleSpeed, 1.0,
+                                     kDribbleHorizon)) {
+            bool first = true;
+            for (const auto& tm : v.teammates) {
+                if (tm.goalie || tm.unum == 0 || tm.age > 10) continue;
+                const auto theirs = meetDribbler(c.reach, moverOf(c.reach, tm, false), v.ball.pos,
+                                                 kDribbleSpeed, 1.0, kDribbleHorizon);
+                if (theirs && (theirs->t < mine->t || (theirs->t == mine->t && tm.unum < v.self.unum))) {
+                    first = false;
+                    break;
+                }
+            }
+            if (first) return moveToward(c, mine->point, 0.3, Effort::Sprint, "block");
+        }
+    }
     if (their_ball) {
         // Press: the first of us to the point between the ball (where they get it) and our
         // goal blocks the way; once close, straight at the ball, where the tackle comes from.

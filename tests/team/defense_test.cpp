@@ -84,7 +84,7 @@ TEST(TeamBrain, TacklesTheDribblerWhenTheBallIsInReach) {
     EXPECT_FALSE(is<physics::Tackle>(brain2.decide(v)));
 }
 
-TEST(TeamBrain, TheFirstToTheBlockPointPressesTheDribbler) {
+TEST(TeamBrain, TheFirstToMeetTheDribblersRunBlocksIt) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
     // The opponent has the ball at (-20, 5); we are 8 m away, goal-side, a teammate further.
@@ -93,15 +93,44 @@ TEST(TeamBrain, TheFirstToTheBlockPointPressesTheDribbler) {
     v.opponents.push_back(player(10, {-19.6, 5.0}));
     v.teammates.push_back(player(3, {-40.0, -5.0}));
     const auto a = brain.decide(v);
-    EXPECT_EQ(a.intent, "press");
-    // Between the ball and our goal: the point we run to.
+    EXPECT_EQ(a.intent, "block");
+    // A teammate already standing on the run, nearer the ball, blocks instead; we do not.
     const Vec2 block = blockPoint({-20.0, 5.0}, 1.2);
     EXPECT_LT(block.x, -20.0);
     EXPECT_NEAR((block - Vec2{-20.0, 5.0}).norm(), 1.2, 1e-9);
-    // A teammate already standing there presses instead; we do something else.
     auto brain2 = makeBrain(m);
     v.teammates.push_back(player(4, block));
-    EXPECT_NE(brain2.decide(v).intent, "press");
+    EXPECT_NE(brain2.decide(v).intent, "block");
+}
+
+TEST(Defense, ADefenderBehindTheDribblerMeetsHimGoalSide) {
+    // The situation of a goal against (match 1 of the series, cycle 302): the dribbler has
+    // passed our defender, who stands 1.3 m beside and behind the ball.
+    const auto m = defaultModel();
+    const ReachModel reach(m);
+    const Vec2 ball{-24.5, 17.1};
+    Mover d;
+    d.pos = {-23.5, 16.2};
+    d.body_rad = geom::kPi;
+    const auto meet = meetDribbler(reach, d, ball, 0.7, 1.0, 30);
+    ASSERT_TRUE(meet);
+    // In front of the dribbler on his way to our goal, and later than now (he is past us).
+    const Vec2 goal{-52.5, 0.0};
+    EXPECT_GT(meet->t, 0);
+    EXPECT_LT((meet->point - goal).norm(), (ball - goal).norm() - 1.0);
+    // The ball carried at 0.7 m/cycle is not yet there when we are.
+    EXPECT_GE((meet->point - ball).norm(), 0.7 * meet->t + 1.0 - 1e-9);
+    EXPECT_LE(reach.cyclesToPoint(d, meet->point, 0.5), meet->t);
+    // Standing on the run itself: met at once, one metre in front of the ball.
+    Mover on;
+    on.pos = ball + (goal - ball) / (goal - ball).norm() * 1.0;
+    const auto now = meetDribbler(reach, on, ball, 0.7, 1.0, 30);
+    ASSERT_TRUE(now);
+    EXPECT_EQ(now->t, 0);
+    // Far behind: never first within the horizon.
+    Mover far;
+    far.pos = {10.0, 30.0};
+    EXPECT_FALSE(meetDribbler(reach, far, ball, 0.7, 1.0, 30));
 }
 
 TEST(Defense, MarksTheOpponentsNearestOurGoalGoalSide) {
