@@ -33,8 +33,9 @@ Side sideOf(net::Side s) { return s == net::Side::Left ? Side::Left : Side::Righ
 
 // The type the server gives a player at the first kick-off when no coach substitutes
 // (Stadium::assignPlayerTypes, model §7): the goalie (unum 1 here) the lowest id, then the
-// others in unum order, each id used once (pt_max 1). The belief does not carry other players'
-// types, so this is the best prior for teammates and opponents alike; -1 before kick-off.
+// others in unum order, each id used once (pt_max 1). The belief carries teammates' types from
+// the substitution notices, not opponents', so this is the prior for opponents (and teammates
+// without a notice); -1 before kick-off.
 int autoAssignedType(const wm::WorldModel& wm, int unum) {
     const auto& pp_types = wm.model().types;
     if (unum < 1 || unum > 11 || pp_types.size() < 11) return -1;
@@ -95,7 +96,10 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
         pv.pos = wm.toWorld(p.pos);
         pv.goalie = p.goalie;
         pv.age = std::max(0, wm.time() - p.time_seen);
-        pv.type_index = p.type >= 0 ? p.type : autoAssignedType(wm, p.unum);
+        // A teammate's type from the substitution notices (our coach's types); else the
+        // server's automatic assignment at the first kick-off.
+        const int notice = p.teammate ? wm.teammateType(p.unum) : -1;
+        pv.type_index = p.type >= 0 ? p.type : notice >= 0 ? notice : autoAssignedType(wm, p.unum);
         if (p.vel_known) pv.vel = wm.toWorld(p.vel);
         if (p.body_rad) pv.body_rad = wm.toWorldRad(*p.body_rad);
         if (p.teammate) {

@@ -60,10 +60,13 @@ void WorldModel::onPlayerType(const params::PlayerType& type) {
 }
 
 void WorldModel::onChangePlayerType(const net::ChangePlayerType& msg) {
-    if (msg.unum == unum_ && msg.type && *msg.type >= 0 &&
-        *msg.type < static_cast<int>(types_.size()) && !msg.side) {
-        self_.type = *msg.type;
-    }
+    if (!msg.type || msg.side || *msg.type < 0 || *msg.type >= static_cast<int>(types_.size())) return;
+    if (msg.unum == unum_) self_.type = *msg.type;
+    if (msg.unum >= 1 && msg.unum <= 11) teammate_types_[static_cast<std::size_t>(msg.unum)] = *msg.type;
+}
+
+int WorldModel::teammateType(int unum) const {
+    return unum >= 1 && unum <= 11 ? teammate_types_[static_cast<std::size_t>(unum)] : -1;
 }
 
 double WorldModel::kickableArea() const {

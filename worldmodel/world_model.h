@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,7 +76,8 @@ public:
     void onServerParam(const params::ServerParams& sp);
     /// One (player_type ...) of the handshake.
     void onPlayerType(const params::PlayerType& type);
-    /// (change_player_type UNUM TYPE) about us or a teammate.
+    /// (change_player_type UNUM TYPE) about us or a teammate (our coach's substitutions and
+    /// the server's own assignment at the first kick-off).
     void onChangePlayerType(const net::ChangePlayerType& msg);
     /// Starts cycle sb.time: prediction, then the body sensor.
     void onSenseBody(const net::SenseBody& sb);
@@ -107,6 +109,8 @@ public:
     double kickableArea() const;
     /// Our type's player_decay.
     double playerDecay() const;
+    /// A teammate's type as the last (change_player_type UNUM TYPE) said, -1 before any.
+    int teammateType(int unum) const;
     /// true if a see arrived in the current cycle.
     bool seeThisCycle() const { return see_time_ == time_ && have_time_; }
     /// true if a fullstate of the current cycle has set the belief.
@@ -134,6 +138,7 @@ private:
     physics::Model model_;
     physics::Model mean_model_;  // noise-free copy used for the mean prediction
     std::vector<params::PlayerType> types_;
+    std::array<int, 12> teammate_types_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};  // by unum
     physics::Rng rng_{1};        // never drawn from by the noise-free mean model
     Landmarks landmarks_;
     std::string team_;

@@ -41,6 +41,47 @@ TeamPlayConfig config(const char* intercept = "mb") {
     return c;
 }
 
+// The online coach's substitutions reach the brain: our own type (physics, intercept, kicks
+// read it from TeamView::self) and a teammate's (the pass receiver's reach) from the notices.
+TEST(TeamPlay, TheViewCarriesTheTypesTheNoticesGave) {
+    WorldModel wm = connected(net::PlayMode::BeforeKickOff);
+    for (int id = 0; id < 18; ++id) {
+        rc2d::params::PlayerType t = wm.model().types[0];
+        t.id = id;
+        t.player_decay = 0.4 + 0.005 * id;
+        wm.onPlayerType(t);
+    }
+    net::ChangePlayerType self_notice;
+    self_notice.unum = 2;
+    self_notice.type = 7;
+    wm.onChangePlayerType(self_notice);
+    net::ChangePlayerType mate_notice;
+    mate_notice.unum = 5;
+    mate_notice.type = 11;
+    wm.onChangePlayerType(mate_notice);
+    net::ChangePlayerType opp_notice;  // (change_player_type 3): an opponent's, no type
+    opp_notice.unum = 3;
+    wm.onChangePlayerType(opp_notice);
+    EXPECT_EQ(wm.self().type, 7);
+    EXPECT_NEAR(wm.playerDecay(), 0.435, 1e-12);
+    EXPECT_EQ(wm.teammateType(5), 11);
+    EXPECT_EQ(wm.teammateType(3), -1);
+
+    auto see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
+    net::SeenPlayer mate;
+    mate.team = "Us";
+    mate.unum = 5;
+    mate.obs.dist = 10.0;
+    mate.obs.dir_deg = 0.0;
+    see.players.push_back(mate);
+    wm.onSee(see);
+    const auto v = rc2d::agent::makeTeamView(wm, 2);
+    EXPECT_EQ(v.self.type_index, 7);
+    ASSERT_EQ(v.teammates.size(), 1u);
+    EXPECT_EQ(v.teammates[0].unum, 5);
+    EXPECT_EQ(v.teammates[0].type_index, 11);
+}
+
 TEST(TeamPlay, TurnsToLocaliseBeforeTheFirstSee) {
     const WorldModel wm = connected(net::PlayMode::PlayOn);
     ASSERT_FALSE(wm.self().localized);
