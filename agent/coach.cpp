@@ -150,14 +150,14 @@ std::vector<std::string> CoachSession::handle(std::string_view datagram) {
                     if (m.what == "no_such_player" && !kicked_off_) retry_.push_back(outstanding_.front());
                     onReply(false, m.what);
                 } else {
-                    log_->warn("server warning: {}", m.what);
+                    log_->warn("server warning: (warning {})", m.what);
                 }
             },
             [&](net::Error& m) {
                 ++stats_.errors;
                 if (!initialised_) init_refused_ = true;
                 if (m.what == "out_of_range_player_type" && !outstanding_.empty()) onReply(false, m.what);
-                log_->error("server error: {}", m.what);
+                log_->error("server error: (error {})", m.what);
             },
         },
         *parsed);
@@ -234,7 +234,7 @@ int runCoach(const CoachOptions& options, const team::Formation& formation, std:
     const auto timeout = std::chrono::duration<double>(options.timeout_s);
     const auto bye = [&](const char* why, CoachExit status) {
         send(net::olcoach::toString(net::olcoach::Bye{}));
-        log->info("{}: {}", why, session.summary());
+        log->info("summary ({}): {}", why, session.summary());
         return static_cast<int>(status);
     };
     for (;;) {
@@ -242,20 +242,23 @@ int runCoach(const CoachOptions& options, const team::Formation& formation, std:
         if (r.status == net::RecvStatus::Interrupted)
             return bye(udp.stopSignal() == 2 ? "stopped by SIGINT" : "stopped by signal", CoachExit::Ok);
         if (r.status == net::RecvStatus::Error) {
-            log->error("socket error: {}; {}", r.error, session.summary());
+            log->error("socket error: {}", r.error);
+            log->info("summary (socket error): {}", session.summary());
             return static_cast<int>(CoachExit::SocketError);
         }
         if (r.status == net::RecvStatus::Ok) {
             last_msg = Clock::now();
             for (const auto& cmd : session.handle(r.data)) send(cmd);
             if (session.initRefused()) {
-                log->error("the server refused the coach: {}", session.summary());
+                log->error("the server refused the coach");
+                log->info("summary (init refused): {}", session.summary());
                 return static_cast<int>(CoachExit::InitRefused);
             }
             if (session.finished()) return bye("time over", CoachExit::Ok);
         } else if (Clock::now() - last_msg > timeout) {
-            log->error("no message from the server at {}:{} for {:.1f} s; giving up; {}", options.host,
-                       udp.peerPort(), options.timeout_s, session.summary());
+            log->error("no message from the server at {}:{} for {:.1f} s; giving up", options.host,
+                       udp.peerPort(), options.timeout_s);
+            log->info("summary (server silent): {}", session.summary());
             return static_cast<int>(CoachExit::ServerSilent);
         }
     }

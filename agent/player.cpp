@@ -198,7 +198,12 @@ void Player::handle(std::string_view raw) {
                 ++stats_.server_warnings;
                 log_->warn("server warning: (warning {})", m.what);
             },
-            [&](net::ChangePlayerType& m) { wm_.onChangePlayerType(m); },
+            [&](net::ChangePlayerType& m) {
+                const int before = wm_.self().type;
+                wm_.onChangePlayerType(m);
+                if (wm_.self().type != before)
+                    log_->info("cycle {}: now player type {} (was {})", wm_.time(), wm_.self().type, before);
+            },
             [&](net::Score&) {},
         },
         *parsed);
@@ -231,10 +236,10 @@ void Player::logSummary(const char* why) const {
     log_->info(
         "summary ({}): last_time {} cycles {} sees {} decisions {} server_errors {} "
         "server_warnings {} parse_failures {} missed_commands {} late_decisions {} "
-        "skipped_cycles {} foreign_datagrams {}",
+        "skipped_cycles {} foreign_datagrams {} player_type {}",
         why, stats_.last_time, stats_.cycles, stats_.sees, stats_.decisions, stats_.server_errors,
         stats_.server_warnings, stats_.parse_failures, stats_.missed_commands,
-        stats_.late_decisions, stats_.skipped_cycles, stats_.foreign_datagrams);
+        stats_.late_decisions, stats_.skipped_cycles, stats_.foreign_datagrams, wm_.self().type);
 }
 
 }  // namespace rc2d::agent
