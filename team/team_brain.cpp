@@ -478,7 +478,18 @@ TeamAction playOnField(const Cycle& c) {
                     break;
                 }
             }
-            if (first) return moveToward(c, mine->point, 0.3, Effort::Sprint, "block");
+            if (first) {
+                // On the spot, the body faces the ball: the tackle area lies in front of it, and
+                // a defender side-stepping with his body elsewhere stayed 1.3-2.5 m off the
+                // dribbler without a tackle chance (series match 1, cycles 1768-1786).
+                const Vec2 to_ball = v.ball.pos - v.self.pos;
+                const double off = std::abs(geom::normalizeRad(to_ball.angleRad() - v.self.body_rad));
+                if (to_ball.norm() < 4.0 && (mine->point - v.self.pos).norm() < 1.5 &&
+                    off > geom::degToRad(25.0)) {
+                    return {turnTowards(c.model, v.self, to_ball.angleRad()), "block_face"};
+                }
+                return moveToward(c, mine->point, 0.3, Effort::Sprint, "block");
+            }
         }
     }
     if (their_ball) {

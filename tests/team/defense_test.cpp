@@ -103,6 +103,26 @@ TEST(TeamBrain, TheFirstToMeetTheDribblersRunBlocksIt) {
     EXPECT_NE(brain2.decide(v).intent, "block");
 }
 
+TEST(TeamBrain, TheBlockerOnTheSpotFacesTheBall) {
+    const auto m = defaultModel();
+    // On the dribbler's run, 1.8 m goal-side of the ball (out of our kickable area), but the
+    // body points along the goal line: turn to the ball first (the tackle area is in front).
+    const Vec2 ball{-40.0, -10.0};
+    const Vec2 goal{-52.5, 0.0};
+    const Vec2 spot = ball + (goal - ball) / (goal - ball).norm() * 1.8;
+    auto v = playOnView(m, 3, spot, ball);
+    v.self.body_rad = geom::kPi / 2;
+    v.opponents.push_back(player(11, ball + Vec2{0.5, 0.0}));
+    auto brain = makeBrain(m);
+    const auto a = brain.decide(v);
+    EXPECT_EQ(a.intent, "block_face");
+    ASSERT_TRUE(is<physics::Turn>(a));
+    // Already facing the ball: no turn for that (tackle, or stay on the run).
+    v.self.body_rad = (ball - spot).angleRad();
+    auto brain2 = makeBrain(m);
+    EXPECT_NE(brain2.decide(v).intent, "block_face");
+}
+
 TEST(Defense, ADefenderBehindTheDribblerMeetsHimGoalSide) {
     // The situation of a goal against (match 1 of the series, cycle 302): the dribbler has
     // passed our defender, who stands 1.3 m beside and behind the ball.
