@@ -40,13 +40,13 @@ EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situat
         if (options.time_decisions) {
             const auto t0 = std::chrono::steady_clock::now();
             d = skills::decideIntercept(policy, plan_model, players[0], ball, options.action_set,
-                                        &violation);
+                                        &violation, &env_model);
             const auto t1 = std::chrono::steady_clock::now();
             trace.decision_us.push_back(
                 std::chrono::duration<double, std::micro>(t1 - t0).count());
         } else {
             d = skills::decideIntercept(policy, plan_model, players[0], ball, options.action_set,
-                                        &violation);
+                                        &violation, &env_model);
         }
         if (k == 0 && d.predicted_cycles) trace.first_prediction = *d.predicted_cycles;
         if (violation) ++trace.action_violations;

@@ -26,7 +26,8 @@ struct EpisodeTrace {
 };
 
 /// Runs one episode: at each cycle k the policy sees the state (with `plan_model`, the model it
-/// may plan with, normally env_model.noiseFree()) and returns a body command; the simulator
+/// may plan with, normally env_model.noiseFree(), and env_model as InterceptContext::world) and
+/// returns a body command; the simulator
 /// advances one physics::step of `env_model` with `rng`. Ends at the first k at whose start the
 /// ball is kickable (cycles = k) or fails after max_cycles (cycles = max_cycles). Calls
 /// policy.reset() first. A command outside the action set (a dash with a direction or a bipedal

@@ -25,7 +25,21 @@ struct InterceptContext {
     physics::PlayerState self;
     physics::BallState ball;
     ActionSet action_set = ActionSet::Classic;
+    /// The model of the world the player acts in, with its noise (the server's player_rand,
+    /// ball_rand, ...), when the caller knows it and `model` is not that model (rc2d eval hands
+    /// the planners the noise-free model); null: `model` is the world's model (the player).
+    const physics::Model* world = nullptr;
 };
+
+/// The world's model of a context: ctx.world when given, else ctx.model.
+inline const physics::Model& worldModelOf(const InterceptContext& ctx) {
+    return ctx.world ? *ctx.world : *ctx.model;
+}
+
+/// True when the model draws motion noise (player_rand or ball_rand above zero).
+inline bool hasMotionNoise(const physics::Model& m) {
+    return m.server.player_rand > 0.0 || m.server.ball_rand > 0.0;
+}
 
 /// A policy's answer for this cycle.
 struct InterceptDecision {
@@ -64,12 +78,14 @@ inline bool allowedInActionSet(const physics::BodyCommand& cmd, ActionSet set) {
 /// (learn::runEpisode, i.e. `rc2d eval`) and the player (the team brain's chase) ask a policy:
 /// its decision for the post-step state (self, ball), planned with `model`. A command outside
 /// the action set becomes NoCommand and sets *violation. With an exact belief the player
-/// therefore sends what the evaluation simulates from the same state.
+/// therefore sends what the evaluation simulates from the same state. `world` (optional) is the
+/// model of the simulated world when it differs from `model` (InterceptContext::world).
 inline InterceptDecision decideIntercept(InterceptPolicy& policy, const physics::Model& model,
                                          const physics::PlayerState& self,
                                          const physics::BallState& ball, ActionSet set,
-                                         bool* violation = nullptr) {
-    const InterceptContext ctx{&model, self, ball, set};
+                                         bool* violation = nullptr,
+                                         const physics::Model* world = nullptr) {
+    const InterceptContext ctx{&model, self, ball, set, world};
     InterceptDecision d = policy.decide(ctx);
     const bool bad = !allowedInActionSet(d.command, set);
     if (violation) *violation = bad;
