@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/auto_policy.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "valuefn/intercept_state.h"
@@ -34,6 +36,7 @@ AutoPolicy::AutoPolicy(std::unique_ptr<InterceptPolicy> base_act,
 void AutoPolicy::reset() {
     base_act_->reset();
     if (learnt_act_) learnt_act_->reset();
+    if (ref_act_) ref_act_->reset();
 }
 
 const physics::Model& AutoPolicy::noiseFree(const physics::Model& m) {
@@ -67,6 +70,72 @@ int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
     return rollout(nf, simStateOf(ctx), cfg_.horizon, rule, rng);
 }
 
+double AutoPolicy::expectedCyclesUnderNoise(const physics::BodyCommand& cmd,
+                                            const InterceptContext& ctx,
+                                            const physics::Model& world) {
+    const physics::Model& nf = noiseFree(*ctx.model);
+    const SimState s0 = simStateOf(ctx);
+    InterceptContext c = ctx;
+    c.model = &nf;
+    c.world = nullptr;
+    const int n = std::max(1, cfg_.noise_samples);
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+        // The same seed per k for every candidate: common random numbers, so the comparison is
+        // paired (the draws only differ where the two commands consume different counts).
+        physics::Rng rng(physics::Rng::seedFor(cfg_.noise_seed, static_cast<std::uint64_t>(k)));
+        SimState s = s0;
+        s.advance(world, cmd, rng);
+        double cost = 1.0;
+        if (!s.kickable(world)) {
+            c.self = s.self;
+            c.ball = s.ball;
+            InterceptPolicy& ref = ref_roll_ ? *ref_roll_ : *base_roll_;
+            ref.reset();
+            const auto d = ref.decide(c);
+            cost += d.predicted_cycles ? *d.predicted_cycles : kInterceptHorizon;
+        }
+        sum += cost;
+    }
+    return sum / n;
+}
+
+InterceptDecision AutoPolicy::decideNoisy(const InterceptContext& ctx, const physics::Model& world) {
+    // Every candidate plans noise-free (as in the noise-free arbiter); only the scoring sees noise.
+    InterceptContext pc = ctx;
+    pc.model = &noiseFree(*ctx.model);
+    pc.world = nullptr;
+    InterceptDecision r = (ref_act_ ? *ref_act_ : *base_act_).decide(pc);
+    std::optional<InterceptDecision> b;
+    if (ref_act_) b = base_act_->decide(pc);
+    InterceptDecision l = learnt_act_->decide(pc);
+    const bool b_same = !b || b->command == r.command;
+    if (b_same && l.command == r.command) {
+        ++choices_["noisy_same"];
+        return r;
+    }
+    const double qr = expectedCyclesUnderNoise(r.command, ctx, world);
+    double best = qr - cfg_.noise_margin;
+    const char* choice = "noisy_mb";
+    InterceptDecision d = r;
+    double qd = qr;
+    auto consider = [&](const InterceptDecision& cand, const char* name) {
+        if (cand.command == r.command) return;
+        const double q = expectedCyclesUnderNoise(cand.command, ctx, world);
+        if (q < best) {
+            best = q;
+            qd = q;
+            d = cand;
+            choice = name;
+        }
+    };
+    if (!b_same) consider(*b, "noisy_base");
+    consider(l, "noisy_learnt");
+    ++choices_[choice];
+    d.predicted_cycles = static_cast<int>(std::lround(qd));
+    return d;
+}
+
 InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
     if (!learnt_act_) {
         ++choices_["fallback_missing"];
@@ -76,6 +145,8 @@ InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
         ++choices_["fallback_domain"];
         return base_act_->decide(ctx);
     }
+    const physics::Model& world = worldModelOf(ctx);
+    if (cfg_.noise == AutoConfig::Noise::Model && hasMotionNoise(world)) return decideNoisy(ctx, world);
     const int base = rolloutCycles(*base_roll_, ctx);
     const int learnt = rolloutCycles(*learnt_roll_, ctx);
     // -1 = not within the horizon. Ties go to the model-based policy (known behaviour).
@@ -101,6 +172,32 @@ std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std:
                 throw std::invalid_argument("auto: option horizon needs an integer in 1..1000, got '" + v + "'");
             cfg.horizon = h;
         }
+        else if (k == "noise") {
+            if (v == "model") cfg.noise = AutoConfig::Noise::Model;
+            else if (v == "ignore") cfg.noise = AutoConfig::Noise::Ignore;
+            else throw std::invalid_argument("auto: option noise must be model or ignore, got '" + v + "'");
+        }
+        else if (k == "samples") {
+            int n = 0;
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+            if (ec != std::errc() || ptr != v.data() + v.size() || n < 1 || n > 64)
+                throw std::invalid_argument("auto: option samples needs an integer in 1..64, got '" + v + "'");
+            cfg.noise_samples = n;
+        }
+        else if (k == "seed") {
+            std::uint64_t sd = 0;
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), sd);
+            if (ec != std::errc() || ptr != v.data() + v.size() || v.empty())
+                throw std::invalid_argument("auto: option seed needs a non-negative integer, got '" + v + "'");
+            cfg.noise_seed = sd;
+        }
+        else if (k == "margin") {
+            double m = 0.0;
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), m);
+            if (ec != std::errc() || ptr != v.data() + v.size() || !(m >= 0.0 && m <= 100.0))
+                throw std::invalid_argument("auto: option margin needs a number of cycles in 0..100, got '" + v + "'");
+            cfg.noise_margin = m;
+        }
         else throw std::invalid_argument("auto: unknown option '" + k + "'");
     }
     if (base != "mb" && base != "omni") throw std::invalid_argument("auto: base must be mb or omni");
@@ -114,8 +211,10 @@ std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std:
     } else {
         status = a ? b.message() : a.message();
     }
-    return std::make_unique<AutoPolicy>(makeInterceptPolicy(base), makeInterceptPolicy(base),
-                                        std::move(la), std::move(lr), cfg, status);
+    auto arb = std::make_unique<AutoPolicy>(makeInterceptPolicy(base), makeInterceptPolicy(base),
+                                            std::move(la), std::move(lr), cfg, status);
+    if (base != "mb") arb->setNoisyReference(makeInterceptPolicy("mb"), makeInterceptPolicy("mb"));
+    return arb;
 }
 
 }  // namespace rc2d::skills

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "skills/intercept/auto_policy.h"
 #include "skills/intercept/intercept_factory.h"
@@ -109,6 +112,109 @@ TEST(AutoPolicy, NeverWorseThanTheBetterCandidateNoiseFree) {
         }
     }
     EXPECT_GT(checked, 10);
+}
+
+// The server's default noise (player_rand 0.1, ball_rand 0.05, kick_rand 0.1).
+physics::Model noisyModel() {
+    return physics::Model::withDefaultType(params::ServerParams::v19Defaults());
+}
+
+std::unique_ptr<AutoPolicy> mbVersusOmni(AutoConfig cfg) {
+    return std::make_unique<AutoPolicy>(makeInterceptPolicy("mb"), makeInterceptPolicy("mb"),
+                                        makeInterceptPolicy("omni"), makeInterceptPolicy("omni"), cfg);
+}
+
+// The choice counted by the arbiter's last decide().
+std::string lastChoice(const AutoPolicy& a, const std::map<std::string, std::int64_t>& before) {
+    for (const auto& [k, v] : a.choices()) {
+        const auto it = before.find(k);
+        if (it == before.end() || it->second != v) return k;
+    }
+    return "";
+}
+
+TEST(AutoPolicy, UnderNoiseKeepsTheBaseWhenTheAlternativesAdvantageIsWithinTheMargin) {
+    // Hand-made states (modern action set, omni in the learnt slot) where the noise-free
+    // arbiter deviates from mb because omni's noise-free rollout is shorter. In a noisy world
+    // the arbiter scores both commands by their expected cycles under the noise and keeps to
+    // mb unless omni's is lower by more than the margin: in the states where it is not, it
+    // must act like mb although the noise-free comparison says otherwise.
+    const auto noisy = noisyModel();
+    const auto nf = noisy.noiseFree();
+    ASSERT_TRUE(hasMotionNoise(noisy));
+    ASSERT_FALSE(hasMotionNoise(nf));
+    AutoConfig ignore;
+    ignore.noise = AutoConfig::Noise::Ignore;
+    const AutoConfig aware;  // the defaults: noise-aware, margin noise_margin
+    ASSERT_GT(aware.noise_margin, 0.0);
+    auto old_arbiter = mbVersusOmni(ignore);
+    auto arbiter = mbVersusOmni(aware);
+    auto mb = makeInterceptPolicy("mb");
+    int deviated = 0, kept = 0;
+    for (double x : {-6.0, 3.0, 8.0, 14.0}) {
+        for (double vy : {-1.2, -0.5, 0.4, 1.1}) {
+            for (double body : {0.0, 1.6, 3.0}) {
+              for (double pv : {0.0, 0.4}) {
+                auto ctx = contextFor(nf, {x, 3.0}, {-0.8, vy}, body);
+                ctx.self.vel = geom::Vec2{0.0, pv};
+                ctx.action_set = ActionSet::Modern;
+                ctx.world = &noisy;
+                auto before = old_arbiter->choices();
+                old_arbiter->decide(ctx);  // noise=ignore: the noise-free rollouts only
+                auto omni = makeInterceptPolicy("omni");
+                const auto cmd_mb = mb->decide(ctx).command;
+                const auto cmd_omni = omni->decide(ctx).command;
+                if (lastChoice(*old_arbiter, before) != "learnt" || cmd_omni == cmd_mb) continue;
+                ++deviated;
+                before = arbiter->choices();
+                const auto d = arbiter->decide(ctx);
+                const std::string choice = lastChoice(*arbiter, before);
+                ASSERT_TRUE(choice == "noisy_mb" || choice == "noisy_learnt") << choice;
+                // The rule itself: omni only when its expected cycles under noise are lower by
+                // more than the margin.
+                const double q_mb = arbiter->expectedCyclesUnderNoise(cmd_mb, ctx, noisy);
+                const double q_omni = arbiter->expectedCyclesUnderNoise(cmd_omni, ctx, noisy);
+                EXPECT_EQ(choice == "noisy_learnt", q_omni < q_mb - aware.noise_margin)
+                    << "x=" << x << " vy=" << vy << " body=" << body << " q_mb=" << q_mb
+                    << " q_omni=" << q_omni;
+                if (choice == "noisy_mb") {
+                    ++kept;
+                    EXPECT_EQ(d.command, cmd_mb);
+                }
+              }
+            }
+        }
+    }
+    // The grid must contain the case this test is about: the noise-free arbiter deviates
+    // and the noise-aware one keeps to mb.
+    EXPECT_GT(deviated, 0);
+    EXPECT_GT(kept, 0);
+}
+
+TEST(AutoPolicy, NoiseFreeWorldKeepsTheNoiseFreeRule) {
+    // With a noise-free world the noise-aware arbiter is the noise-free one, command for command.
+    const auto nf = noiseFreeModel();
+    AutoConfig ignore;
+    ignore.noise = AutoConfig::Noise::Ignore;
+    auto a = mbVersusOmni({});
+    auto b = mbVersusOmni(ignore);
+    for (double x : {-6.0, 8.0, 14.0}) {
+        for (double vy : {-1.2, 0.4}) {
+            auto ctx = contextFor(nf, {x, 3.0}, {-0.8, vy}, 1.6);
+            ctx.action_set = ActionSet::Modern;
+            ctx.world = &nf;
+            EXPECT_EQ(a->decide(ctx).command, b->decide(ctx).command);
+        }
+    }
+    EXPECT_EQ(a->choices(), b->choices());
+}
+
+TEST(AutoPolicy, NoiseOptionsAreChecked) {
+    EXPECT_THROW(makeAutoPolicy({{"noise", "maybe"}}), std::invalid_argument);
+    EXPECT_THROW(makeAutoPolicy({{"samples", "0"}}), std::invalid_argument);
+    EXPECT_THROW(makeAutoPolicy({{"margin", "-1"}}), std::invalid_argument);
+    EXPECT_THROW(makeAutoPolicy({{"seed", "x"}}), std::invalid_argument);
+    EXPECT_NO_THROW(makeAutoPolicy({{"noise", "ignore"}, {"samples", "4"}, {"margin", "0.5"}, {"seed", "7"}}));
 }
 
 }  // namespace
