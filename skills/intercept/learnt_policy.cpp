@@ -2,8 +2,10 @@
 #include "skills/intercept/learnt_policy.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -216,7 +218,31 @@ InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
     const ph::Model& nf = noiseFree(*ctx.model);
     run_cfg_.action_set = ctx.action_set;  // the caller decides classic or modern
     int best = 0;
-    const double q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
+    const physics::Model& world = worldModelOf(ctx);
+    double q = 0.0;
+    if (noise_samples_ > 0 && hasMotionNoise(world)) {
+        // Expected successor value under the world's noise: a plan that only just reaches the
+        // ball noise-free scores what its noisy successors are worth.
+        const SimState s0 = simStateOf(ctx);
+        buildLearntActions(nf, s0, run_cfg_, scratch_);
+        q = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < scratch_.size(); ++i) {
+            double sum = 0.0;
+            for (int k = 0; k < noise_samples_; ++k) {
+                ph::Rng rng(ph::Rng::seedFor(noise_seed_, static_cast<std::uint64_t>(k)));
+                SimState n = s0;
+                n.advance(world, scratch_[i].command, rng);
+                sum += successorValue(nf, n, *v_);
+            }
+            const double qi = scratch_[i].cost + sum / noise_samples_;
+            if (qi < q) {
+                q = qi;
+                best = static_cast<int>(i);
+            }
+        }
+    } else {
+        q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
+    }
     InterceptDecision d;
     d.command = scratch_[static_cast<std::size_t>(best)].command;
     d.predicted_cycles = static_cast<int>(std::lround(q));
@@ -227,12 +253,19 @@ InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
 // a start-up error (std::invalid_argument, like every other bad policy spec).
 std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options) {
     std::string model = defaultLearntModelPath();
+    int samples = kLearntNoiseSamples;
     for (const auto& [k, v] : options) {
         if (k == "model") model = v;
+        else if (k == "samples") {
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), samples);
+            if (ec != std::errc() || ptr != v.data() + v.size() || samples < 0 || samples > 64)
+                throw std::invalid_argument("learnt: option samples needs an integer in 0..64, got '" + v + "'");
+        }
         else throw std::invalid_argument("learnt: unknown option '" + k + "'");
     }
     auto p = LearntPolicy::fromFile(model);
     if (!p) throw std::invalid_argument("learnt: " + p.message());
+    p.value()->setNoiseSamples(samples);
     return std::unique_ptr<InterceptPolicy>(std::move(p.value()));
 }
 

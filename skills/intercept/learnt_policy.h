@@ -4,6 +4,7 @@
 #include <map>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
 /// i.e. `--model` of rc2d eval and rc2d play).
 std::string defaultLearntModelPath();
 
+/// Noisy samples per action of the learnt lookahead under a noisy world (LearntPolicy::
+/// setNoiseSamples; the factory's `samples=` option overrides it).
+inline constexpr int kLearntNoiseSamples = 0;
+
 /// The factory's maker of `learnt[:model=FILE]`; throws std::invalid_argument when the model
 /// does not load or an option is unknown (start-up only).
 std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options);
@@ -100,6 +105,15 @@ public:
     std::string name() const override { return "learnt"; }
     InterceptDecision decide(const InterceptContext& ctx) override;
 
+    /// Under a noisy world (InterceptContext::world, else the context's model): score each
+    /// action by the mean successor value over `samples` seeded noisy steps of that world
+    /// (common random numbers across the actions; sample k uses Rng(seedFor(seed, k))) instead
+    /// of the one noise-free successor. 0 = always the noise-free lookahead.
+    void setNoiseSamples(int samples, std::uint64_t seed = 1) {
+        noise_samples_ = samples;
+        noise_seed_ = seed;
+    }
+
     const LearntActionConfig& config() const { return cfg_; }
     const valuefn::ValueFunction& value() const { return *v_; }
 
@@ -112,6 +126,8 @@ private:
     std::vector<LearntAction> scratch_;
     physics::Model nf_;
     const physics::Model* nf_source_ = nullptr;
+    int noise_samples_ = 0;
+    std::uint64_t noise_seed_ = 1;
 };
 
 }  // namespace rc2d::skills
