@@ -137,13 +137,18 @@ InterceptDecision AutoPolicy::decideNoisy(const InterceptContext& ctx, const phy
 }
 
 InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
+    // The base acts on the noise-free model too: the player hands over the server's model,
+    // whose noise a planner must not draw from (rc2d eval already passes a noise-free one).
+    InterceptContext pc = ctx;
+    pc.model = &noiseFree(*ctx.model);
+    pc.world = nullptr;
     if (!learnt_act_) {
         ++choices_["fallback_missing"];
-        return base_act_->decide(ctx);
+        return base_act_->decide(pc);
     }
     if (!inLearntDomain(ctx)) {
         ++choices_["fallback_domain"];
-        return base_act_->decide(ctx);
+        return base_act_->decide(pc);
     }
     const physics::Model& world = worldModelOf(ctx);
     if (cfg_.noise == AutoConfig::Noise::Model && hasMotionNoise(world)) return decideNoisy(ctx, world);
@@ -151,7 +156,7 @@ InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
     const int learnt = rolloutCycles(*learnt_roll_, ctx);
     // -1 = not within the horizon. Ties go to the model-based policy (known behaviour).
     const bool take_learnt = learnt >= 0 && (base < 0 || learnt < base);
-    InterceptDecision d = take_learnt ? learnt_act_->decide(ctx) : base_act_->decide(ctx);
+    InterceptDecision d = take_learnt ? learnt_act_->decide(pc) : base_act_->decide(pc);
     ++choices_[take_learnt ? "learnt" : "mb"];
     const int cycles = take_learnt ? learnt : base;
     if (cycles >= 0) d.predicted_cycles = cycles;
