@@ -312,8 +312,12 @@ TeamAction intercept(const Cycle& c) {
         physics::BallState ball;
         ball.pos = v.ball.pos;
         ball.vel = v.ball.vel;
-        const auto d = skills::decideIntercept(*c.intercept, c.model, self, ball,
-                                               c.options.intercept_actions);
+        // The policies plan on the noise-free model, as rc2d eval's episodes do (with the
+        // server's noisy model mb's ball prediction followed one fixed noise draw); the
+        // world's model, with that noise, tells auto to choose by expected cycles under it.
+        const physics::Model plan = c.model.noiseFree();
+        const auto d = skills::decideIntercept(*c.intercept, plan, self, ball,
+                                               c.options.intercept_actions, nullptr, &c.model);
         // No command is a decision too (the ball comes to us): waiting, as in the episode.
         return {d.command, "intercept"};
     }
