@@ -10,6 +10,7 @@
 
 #include "sim/params/player_params.h"
 #include "sim/physics/rng.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::learn {
 
@@ -28,7 +29,7 @@ bool ballStaysOnPitch(double x, double y, double vx, double vy, double decay, in
         y += vy;
         vx *= decay;
         vy *= decay;
-        if (std::abs(x) > 52.5 || std::abs(y) > 34.0) return false;
+        if (std::abs(x) > pitch::kHalfLength || std::abs(y) > pitch::kHalfWidth) return false;
     }
     return true;
 }

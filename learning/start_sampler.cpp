@@ -5,6 +5,7 @@
 
 #include "learning/train_episode.h"
 #include "skills/intercept/mb_policy.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::learn {
 
@@ -18,7 +19,7 @@ bool ballStaysOnPitch(const Situation& s, const ph::Model& m) {
     for (int t = 0; t < 60; ++t) {
         p += v;
         v *= m.server.ball_decay;
-        if (std::abs(p.x) > 52.5 || std::abs(p.y) > 34.0) return false;
+        if (std::abs(p.x) > pitch::kHalfLength || std::abs(p.y) > pitch::kHalfWidth) return false;
     }
     return true;
 }

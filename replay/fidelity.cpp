@@ -13,6 +13,7 @@
 
 #include "replay/situations.h"
 #include "sim/physics/step.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::replay {
 
@@ -151,7 +152,7 @@ FidelityReport measureOneStepFidelity(const GameLog& game, const TextLog& text,
         }
         // Near a goal post a tiny noise decides whether and how the ball bounces.
         const double reach = f.ball.vel.norm() + 0.5;
-        const double post_x = 52.5 - 0.06;  // pitch half length is a constant, not a parameter
+        const double post_x = pitch::kHalfLength - pitch::kGoalPostRadius;
         const double post_y = sp.goal_width * 0.5 + 0.06;
         for (const double sx : {-post_x, post_x}) {
             for (const double sy : {-post_y, post_y}) {

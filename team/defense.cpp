@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
-constexpr Vec2 kOwnGoal{-52.5, 0.0};
+constexpr Vec2 kOwnGoal{-pitch::kHalfLength, 0.0};
 }
 
 Vec2 markPoint(Vec2 opp, Vec2 ball, double distance) {

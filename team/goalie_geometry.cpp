@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
-constexpr double kGoalX = -52.5;
+constexpr double kGoalX = -pitch::kHalfLength;
 }
 
 Vec2 goalieGuardPoint(Vec2 ball, double goal_half_width) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/params/formulas.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
@@ -26,7 +27,7 @@ bool inTheirPenaltyArea(Vec2 p, double goal_x) {
 bool inOwnPenaltyArea(Vec2 p) { return p.x < -36.0 && std::abs(p.y) < 20.16; }
 
 bool insidePitch(Vec2 p, double margin) {
-    return std::abs(p.x) < 52.5 - margin && std::abs(p.y) < 34.0 - margin;
+    return std::abs(p.x) < pitch::kHalfLength - margin && std::abs(p.y) < pitch::kHalfWidth - margin;
 }
 
 }  // namespace
@@ -94,7 +95,7 @@ std::optional<int> KickPlanner::opponentsReach(const TeamView& v, const BallPath
                                                int horizon, double extra_radius) const {
     std::optional<int> best;
     for (const auto& o : v.opponents) {
-        Mover m = moverOf(*reach_, o, inTheirPenaltyArea(o.pos, 52.5) || o.goalie);
+        Mover m = moverOf(*reach_, o, inTheirPenaltyArea(o.pos, pitch::kHalfLength) || o.goalie);
         m.reach_radius = reach_->reachRadius(m) + extra_radius + 0.1 * std::min(o.age, 10);
         const auto t = reach_->cyclesToBall(m, path, best ? std::min(*best, horizon) : horizon);
         if (t && (!best || *t < *best)) best = t;
@@ -157,7 +158,7 @@ std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptio
         int t_goal = -1;
         for (int t = 1; t <= kHorizon; ++t) {
             const Vec2 b = path.at(t, reach_->ballDecay());
-            if (std::abs(b.x) > 52.585) {
+            if (std::abs(b.x) > pitch::kHalfLength + 0.085) {
                 t_goal = t;
                 break;
             }

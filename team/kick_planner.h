@@ -7,6 +7,7 @@
 #include "team/reach_model.h"
 #include "team/team_view.h"
 #include "sim/physics/command.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 
@@ -27,12 +28,12 @@ struct KickPlan {
 
 /// Options of the kick evaluation (defaults are what the team plays with).
 struct KickOptions {
-    double goal_x = 52.5;          ///< m, the goal line we attack (own frame; -52.5 in some
+    double goal_x = pitch::kHalfLength;          ///< m, the goal line we attack (own frame; -52.5 in some
                                    ///< penalty shoot-outs)
     double opponent_extra_radius = 1.0;  ///< m added to opponents' reach: belief errors and
                                          ///< their unknown velocities
     int pass_safety_cycles = 2;    ///< receiver must be this many cycles before opponents
-    double offside_x = 52.5;       ///< m, receivers beyond this are offside (own frame)
+    double offside_x = pitch::kHalfLength;       ///< m, receivers beyond this are offside (own frame)
     bool allow_shoot = true;       ///< false in indirect free kicks
     bool allow_dribble = true;     ///< false in set plays: the taker may not touch it again
     bool ball_must_leave_penalty_area = false;  ///< goal kicks

@@ -5,12 +5,16 @@
 #include <cmath>
 
 #include "sim/params/formulas.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
 
 // The ball is out when it leaves the pitch by more than its radius (TouchRef, model §1.6).
-bool outOfPitch(Vec2 p) { return std::abs(p.x) > 52.585 || std::abs(p.y) > 34.085; }
+// Out once the whole ball (0.085 m) is beyond a line.
+bool outOfPitch(Vec2 p) {
+    return std::abs(p.x) > pitch::kHalfLength + 0.085 || std::abs(p.y) > pitch::kHalfWidth + 0.085;
+}
 
 // A body within this of the target direction dashes without turning first: agents re-aim
 // with small dash directions and the loss is a fraction of a cycle.

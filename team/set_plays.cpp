@@ -9,6 +9,7 @@
 
 #include "team/brain_cycle.h"
 #include "team/movement.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team::detail {
 namespace {
@@ -139,8 +140,8 @@ TeamAction penaltyDecision(const Cycle& c) {
     const PlayMode m = v.mode.mode;
     // Both teams use one goal (penalty_onfield_l|r); in our own frame it is at -52.5 when it
     // is the goal on our side.
-    double goal_x = v.ball.pos.x < 0.0 ? -52.5 : 52.5;
-    if (v.penalty_goal_side) goal_x = *v.penalty_goal_side == v.side ? -52.5 : 52.5;
+    double goal_x = v.ball.pos.x < 0.0 ? -pitch::kHalfLength : pitch::kHalfLength;
+    if (v.penalty_goal_side) goal_x = *v.penalty_goal_side == v.side ? -pitch::kHalfLength : pitch::kHalfLength;
     const bool ours = ourRestart(c);
     const bool active = m == PlayMode::PenaltyReady || m == PlayMode::PenaltyTaken ||
                         m == PlayMode::PenaltyKick;

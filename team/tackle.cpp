@@ -8,6 +8,7 @@
 
 #include "sim/params/formulas.h"
 #include "sim/physics/formulas.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
@@ -80,7 +81,7 @@ std::optional<TackleChoice> chooseTackle(const physics::Model& model, const Team
             }
         }
         // Forward and away from the centre of our goal; speed breaks ties.
-        const double away = (next - Vec2{-52.5, 0.0}).norm();
+        const double away = (next - Vec2{-pitch::kHalfLength, 0.0}).norm();
         const double score = vel.x + 0.05 * away + 0.2 * vel.norm() - (reached ? 3.0 : 0.0);
         if (score > best_score) {
             best_score = score;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::wm {
 
@@ -51,10 +52,10 @@ double normalFor(Line own, Vec2 p) {
 
 Vec2 pointOn(Line own) {
     switch (own) {
-        case Line::Right: return {52.5, 0.0};
-        case Line::Left: return {-52.5, 0.0};
-        case Line::Top: return {0.0, -34.0};
-        case Line::Bottom: return {0.0, 34.0};
+        case Line::Right: return {pitch::kHalfLength, 0.0};
+        case Line::Left: return {-pitch::kHalfLength, 0.0};
+        case Line::Top: return {0.0, -pitch::kHalfWidth};
+        case Line::Bottom: return {0.0, pitch::kHalfWidth};
     }
     return {};
 }

@@ -5,6 +5,7 @@
 
 #include "sim/physics/model.h"
 #include "sim/physics/state.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::physics {
 
@@ -12,15 +13,16 @@ namespace rc2d::physics {
 inline constexpr double kEps = 1.0e-10;                          ///< utility.h EPS
 inline constexpr double kDeg2Rad = std::numbers::pi / 180.0;     ///< the server's DEG2RAD
 inline constexpr double kRad2Deg = 180.0 / std::numbers::pi;     ///< the server's RAD2DEG
-inline constexpr double kPitchHalfLength = 52.5;                 ///< m
-inline constexpr double kPitchHalfWidth = 34.0;                  ///< m
-inline constexpr double kPitchMargin = 5.0;                      ///< m
-inline constexpr double kGoalPostRadius = 0.06;                  ///< m, ServerParam::goalPostRadius
+// The pitch (sim/pitch/dimensions.h), under the names the physics code uses.
+inline constexpr double kPitchHalfLength = pitch::kHalfLength;   ///< m
+inline constexpr double kPitchHalfWidth = pitch::kHalfWidth;     ///< m
+inline constexpr double kPitchMargin = pitch::kMargin;           ///< m
+inline constexpr double kGoalPostRadius = pitch::kGoalPostRadius;  ///< m
 inline constexpr double kWindWeight = 10000.0;                   ///< ServerParam::WIND_WEIGHT
-inline constexpr double kPenaltyAreaLength = 16.5;               ///< m
-inline constexpr double kPenaltyAreaWidth = 40.32;               ///< m
-inline constexpr double kGoalAreaLength = 5.5;                   ///< m
-inline constexpr double kGoalAreaWidth = 18.32;                  ///< m
+inline constexpr double kPenaltyAreaLength = pitch::kPenaltyAreaLength;  ///< m
+inline constexpr double kPenaltyAreaWidth = pitch::kPenaltyAreaWidth;    ///< m
+inline constexpr double kGoalAreaLength = pitch::kGoalAreaLength;        ///< m
+inline constexpr double kGoalAreaWidth = pitch::kGoalAreaWidth;          ///< m
 
 /// Leg::dash: one leg's stored dash, power clamped to [min_dash_power, max_dash_power], the
 /// direction (deg, relative to the body) clamped and discretised by dash_angle_step.

@@ -6,17 +6,18 @@
 #include <array>
 #include <charconv>
 #include <string>
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::wm {
 
 namespace {
 
-constexpr double kHalfLength = 52.5;
-constexpr double kHalfWidth = 34.0;
+constexpr double kHalfLength = pitch::kHalfLength;
+constexpr double kHalfWidth = pitch::kHalfWidth;
 constexpr double kGoalHalfWidth = 7.01;    // (f g x t|b): goal_width/2 as printed by the server
-constexpr double kPenaltyX = 36.0;         // 52.5 - 16.5
-constexpr double kPenaltyY = 20.16;        // 40.32 / 2
-constexpr double kOutside = 5.0;           // the outer flags sit 5 m beyond the lines
+constexpr double kPenaltyX = pitch::kHalfLength - pitch::kPenaltyAreaLength;  // 36
+constexpr double kPenaltyY = pitch::kPenaltyAreaWidth / 2.0;                  // 20.16
+constexpr double kOutside = pitch::kMargin;  // the outer flags sit 5 m beyond the lines
 
 /// Splits "f t l 30" into words; at most 4 words, anything longer is not a landmark.
 struct Words {

@@ -27,6 +27,55 @@ using rc2d::wm::WorldModel;
 namespace net = rc2d::net;
 namespace physics = rc2d::physics;
 
+// The one pitch table (sim/pitch) against the real server: the distances A1 saw to every flag,
+// goal and line versus A1's true position from the trainer's see_global of the same cycle.
+TEST(LandmarksGolden, SeenDistancesMatchTheTablesPositions) {
+    using rc2d::wm::Line;
+    EXPECT_EQ(*rc2d::wm::worldLandmarkPosition("f t l 30"), Vec2(-30, -39));
+    EXPECT_EQ(*rc2d::wm::worldLandmarkPosition("f r b 20"), Vec2(57.5, 20));
+    EXPECT_EQ(*rc2d::wm::worldLandmarkPosition("f g l b"), Vec2(-52.5, 7.01));
+    EXPECT_EQ(*rc2d::wm::worldLandmarkPosition("f p r t"), Vec2(36, -20.16));
+    EXPECT_FALSE(rc2d::wm::worldLandmarkPosition("F").has_value());
+    std::ifstream truth_in(RC2D_TEST_DATA_DIR "/stream/v19_trainer_see_global.txt");
+    ASSERT_TRUE(truth_in);
+    std::map<int, Vec2> truth;  // the last see_global of each cycle
+    const std::regex re(R"(^\(see_global (\d+) .*\(\(p "TeamA" 1\) ([-0-9.e]+) ([-0-9.e]+) )");
+    std::string line;
+    while (std::getline(truth_in, line)) {
+        std::smatch m;
+        if (std::regex_search(line, m, re)) truth[std::stoi(m[1])] = {std::stod(m[2]), std::stod(m[3])};
+    }
+    std::ifstream in(RC2D_TEST_DATA_DIR "/stream/v19_recv.txt");
+    ASSERT_TRUE(in);
+    int checked = 0, lines_checked = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("(see ", 0) != 0) continue;
+        const auto r = net::parseServerMessage(line);
+        ASSERT_TRUE(r);
+        const auto& s = std::get<net::See>(*r);
+        // Cycle 0 has sees from before the move; from 339 on, distances are Gaussian.
+        if (s.time == 0 || s.time >= 339 || !truth.count(s.time)) continue;
+        const Vec2 self = truth[s.time];
+        for (const auto& lm : s.landmarks) {
+            if (lm.close || !lm.obs.dist) continue;
+            const auto pos = rc2d::wm::worldLandmarkPosition(lm.name);
+            ASSERT_TRUE(pos.has_value()) << lm.name;
+            const double d = (*pos - self).norm();
+            // Q(exp(Q(ln d, 0.01)), 0.1): at most 0.5 % plus 0.05 m, plus 6-digit truth.
+            EXPECT_NEAR(*lm.obs.dist, d, 0.0051 * d + 0.051) << lm.name << " at " << s.time;
+            ++checked;
+        }
+        for (const auto& l : s.lines) {
+            // The reported distance is along the head ray, so at least the perpendicular one.
+            const double perp = -Landmarks::beyond(static_cast<Line>(l.which), self);
+            EXPECT_GE(*l.obs.dist, perp * 0.994 - 0.06) << l.which << " at " << s.time;
+            ++lines_checked;
+        }
+    }
+    EXPECT_GT(checked, 2000);
+    EXPECT_GT(lines_checked, 100);
+}
+
 // Real data: the v19 stream player A1 (TeamA 1, left) against the trainer's see_global of the
 // same cycle (ground truth; angles in whole degrees). Every see that has at least 3 flags.
 TEST(SelfLocalizerGolden, RealSeesAgainstTrainerGroundTruth) {
