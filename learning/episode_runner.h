@@ -13,7 +13,7 @@ namespace rc2d::learn {
 /// How one intercept episode is run (docs/intercept-benchmark.md "An episode").
 struct EpisodeOptions {
     skills::ActionSet action_set = skills::ActionSet::Classic;
-    int max_cycles = kMaxEpisodeCycles;
+    int max_cycles = skills::kInterceptHorizon;
     bool time_decisions = false;  ///< measure each decide() call (steady_clock, microseconds)
 };
 
@@ -25,13 +25,13 @@ struct EpisodeTrace {
     int first_prediction = -1;  ///< the policy's predicted cycles at cycle 0, -1 if none
 };
 
-/// Runs one episode: at each cycle k the policy sees the state (with `plan_model`, the model it
-/// may plan with, normally env_model.noiseFree(), and env_model as InterceptContext::world) and
-/// returns a body command; the simulator
-/// advances one physics::step of `env_model` with `rng`. Ends at the first k at whose start the
-/// ball is kickable (cycles = k) or fails after max_cycles (cycles = max_cycles). Calls
-/// policy.reset() first. A command outside the action set (a dash with a direction or a bipedal
-/// dash under Classic; kicks, tackles, catches, moves always) is replaced by no command.
+/// Runs one episode in a skills::InterceptEnv of `env_model` and `rng` with max_cycles as its
+/// limit: at each cycle k the policy sees the state (with `plan_model`, the model it may plan
+/// with, normally env_model.noiseFree(), and env_model as InterceptContext::world) and returns a
+/// body command, which the environment steps. Ends at the first k at whose start the ball is
+/// kickable (cycles = k) or fails at the limit (cycles = max_cycles). Calls policy.reset()
+/// first. A command outside the action set (a dash with a direction or a bipedal dash under
+/// Classic; kicks, tackles, catches, moves always) is replaced by no command.
 EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situation,
                         const physics::Model& env_model, const physics::Model& plan_model,
                         physics::Rng& rng, const EpisodeOptions& options = {});

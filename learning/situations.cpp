@@ -181,25 +181,4 @@ std::string writeSituations(const std::string& path, const std::vector<Situation
     return out ? std::string() : path + ": write failed";
 }
 
-physics::PlayerState playerStateOf(const Situation& s, const physics::Model& model) {
-    physics::PlayerState p;
-    p.pos = {s.player_x, s.player_y};
-    p.vel = {s.player_vx, s.player_vy};
-    p.body_rad = geom::normalizeRad(geom::degToRad(s.player_body_dir));
-    p.pending_body_rad = p.body_rad;
-    p.type_index = s.player_type;
-    p.stamina = s.stamina;
-    p.effort = s.effort;
-    p.recovery = s.recovery;
-    p.capacity = model.server.stamina_capacity;
-    return p;
-}
-
-physics::BallState ballStateOf(const Situation& s) {
-    physics::BallState b;
-    b.pos = {s.ball_x, s.ball_y};
-    b.vel = {s.ball_vx, s.ball_vy};
-    return b;
-}
-
 }  // namespace rc2d::learn

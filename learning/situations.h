@@ -45,9 +45,8 @@ SituationSet readSituations(const std::string& path);
 /// Writes a JSON Lines situation file; returns an error message, empty on success.
 std::string writeSituations(const std::string& path, const std::vector<Situation>& situations);
 
-/// The physical start state of a situation (pending body = body, velocities post-decay).
-physics::PlayerState playerStateOf(const Situation& s, const physics::Model& model);
-/// The ball's start state of a situation.
-physics::BallState ballStateOf(const Situation& s);
+// The physical start state of a situation: the intercept environment's conversion.
+using skills::ballStateOf;
+using skills::playerStateOf;
 
 }  // namespace rc2d::learn

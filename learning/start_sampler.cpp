@@ -50,15 +50,18 @@ double difficultyA(const ph::Model& noise_free, const Situation& sit) {
     skills::MbPolicy mb(skills::TurnTolerance{});
     skills::InterceptContext ctx;
     ctx.model = &noise_free;
-    skills::SimState s = simStateOfSituation(sit);
     ph::Rng rng(0);
-    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
-        if (s.kickable(noise_free)) return std::abs(s.ball.vel.cross(s.self.vel));
-        ctx.self = s.self;
-        ctx.ball = s.ball;
-        s.advance(noise_free, mb.decide(ctx).command, rng);
+    skills::InterceptEnv env(noise_free, rng);
+    env.reset(sit);
+    while (!env.done()) {
+        ctx.self = env.state().self;
+        ctx.ball = env.state().ball;
+        env.step(mb.decide(ctx).command);
     }
-    return 0.0;
+    // An interception only at the limit itself counts as none (A = 0), as it always has.
+    if (!env.success() || env.cycles() == skills::kInterceptHorizon) return 0.0;
+    const skills::SimState& s = env.state();
+    return std::abs(s.ball.vel.cross(s.self.vel));
 }
 
 Situation StartSampler::draw(std::uint64_t seed, std::uint64_t index, int* kind) const {

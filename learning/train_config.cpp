@@ -249,7 +249,8 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     r.read("algorithm", "random_states", c.random_states, atLeast(0));
     r.read("algorithm", "random_dist_min", c.random_dist_min, atLeast(0));
     r.read("algorithm", "random_dist_max", c.random_dist_max, atLeast(0));
-    r.read("algorithm", "max_train_cycles", c.max_train_cycles, between(1, kMaxEpisodeCycles));
+    r.read("algorithm", "max_train_cycles", c.max_train_cycles,
+           between(1, skills::kInterceptHorizon));
     r.readChoice("algorithm", "teacher", c.teacher, {"none", "mb"});
     r.read("algorithm", "successor_samples", c.successor_samples, between(0, 16));
     r.read("algorithm", "contender_samples", c.contender_samples, between(0, 16));

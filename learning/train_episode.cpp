@@ -6,19 +6,11 @@
 #include <thread>
 #include <variant>
 
-#include "learning/situations.h"
 #include "skills/intercept/mb_policy.h"
 
 namespace rc2d::learn {
 
 namespace ph = rc2d::physics;
-
-skills::SimState simStateOfSituation(const Situation& s) {
-    // The evaluation harness's conversion, so training and evaluation start identically.
-    static const physics::Model kModel =
-        physics::Model::withDefaultType(params::ServerParams::v19Defaults());
-    return skills::SimState{ballStateOf(s), playerStateOf(s, kModel)};
-}
 
 std::vector<double> TrainingEpisode::returns() const {
     std::vector<double> g(visited.size(), std::numeric_limits<double>::infinity());
@@ -36,31 +28,23 @@ std::vector<double> TrainingEpisode::returns() const {
 
 namespace {
 
-/// The episode loop both recorders share: `choose(s)` gives the command and its cost in state
-/// s (it may draw from rng, before the step's noise does).
+/// The episode both recorders share: `choose(s)` gives the command and its cost in state s (it
+/// may draw from rng, before the step's noise does). A cap below the benchmark's limit is the
+/// environment's limit; failing there is a truncation, charged like a failure.
 template <class Choose>
 TrainingEpisode recordEpisode(const ph::Model& model, const skills::SimState& start, ph::Rng& rng,
                               int max_cycles, Choose&& choose) {
     TrainingEpisode ep;
-    skills::SimState s = start;
-    for (int k = 0; k <= kMaxEpisodeCycles; ++k) {
-        if (s.kickable(model)) {
-            ep.cycles = k;
-            ep.success = true;
-            return ep;
-        }
-        if (k == kMaxEpisodeCycles) break;
-        if (k >= max_cycles) {
-            ep.cycles = kMaxEpisodeCycles;
-            ep.truncated = true;
-            return ep;
-        }
-        const skills::LearntAction a = choose(s);
-        ep.visited.push_back({s, a.cost});
-        s.advance(model, a.command, rng);
+    skills::InterceptEnv env(model, rng, std::min(max_cycles, skills::kInterceptHorizon));
+    env.reset(start);
+    while (!env.done()) {
+        const skills::LearntAction a = choose(env.state());
+        ep.visited.push_back({env.state(), a.cost});
+        env.step(a.command);
     }
-    ep.cycles = kMaxEpisodeCycles;
-    ep.success = false;
+    ep.success = env.success();
+    ep.truncated = !ep.success && env.limit() < skills::kInterceptHorizon;
+    ep.cycles = ep.success ? env.cycles() : skills::kInterceptHorizon;
     return ep;
 }
 
@@ -109,14 +93,14 @@ int greedyEpisodeCycles(const ph::Model& model, const ph::Model& noise_free,
                         const skills::SimState& start, const valuefn::ValueFunction& v,
                         const skills::LearntActionConfig& cfg, ph::Rng& rng) {
     std::vector<skills::LearntAction> actions;
-    skills::SimState s = start;
-    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
-        if (s.kickable(model)) return k;
+    skills::InterceptEnv env(model, rng);
+    env.reset(start);
+    while (!env.done()) {
         int best = 0;
-        skills::greedyLookahead(noise_free, s, v, cfg, actions, &best);
-        s.advance(model, actions[static_cast<std::size_t>(best)].command, rng);
+        skills::greedyLookahead(noise_free, env.state(), v, cfg, actions, &best);
+        env.step(actions[static_cast<std::size_t>(best)].command);
     }
-    return kMaxEpisodeCycles;  // not kickable within the limit (or only at it): counted as 100
+    return env.cycles();
 }
 
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {

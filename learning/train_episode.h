@@ -12,10 +12,6 @@
 
 namespace rc2d::learn {
 
-/// The SimState of a benchmark start situation (docs/intercept-benchmark.md: state at the start
-/// of cycle 0; body direction degrees -> radians; no pending accelerations).
-skills::SimState simStateOfSituation(const Situation& s);
-
 /// One visited state of a training episode and the cost paid for leaving it.
 struct VisitedState {
     skills::SimState state;
@@ -25,30 +21,33 @@ struct VisitedState {
 /// A training episode: the states where the learner acted, and the outcome.
 struct TrainingEpisode {
     std::vector<VisitedState> visited;
-    int cycles = 0;          ///< benchmark length (kMaxEpisodeCycles on failure)
+    int cycles = 0;          ///< benchmark length (skills::kInterceptHorizon on failure)
     bool success = false;
     bool truncated = false;  ///< stopped at a training cap below the benchmark limit
     /// Realised cost-to-go from visited[k] (sum of costs from k on; failures count the cycles
-    /// to kMaxEpisodeCycles): the TD(1) / Monte Carlo target.
+    /// to skills::kInterceptHorizon): the TD(1) / Monte Carlo target.
     std::vector<double> returns() const;
 };
 
-/// Runs the greedy lookahead policy over v from `start` in `model` (noise comes from rng when
-/// the model is noisy). With probability epsilon a uniformly random action is taken instead
-/// (exploration). The lookahead itself always plans in `noise_free`.
+/// Runs the greedy lookahead policy over v from `start` in a skills::InterceptEnv of `model`
+/// (noise comes from rng when the model is noisy). With probability epsilon a uniformly random
+/// action is taken instead (exploration). The lookahead itself always plans in `noise_free`.
+/// max_cycles below the benchmark's limit stops the episode there, truncated.
 TrainingEpisode runTrainingEpisode(const physics::Model& model, const physics::Model& noise_free,
                                    const skills::SimState& start, const valuefn::ValueFunction& v,
                                    const skills::LearntActionConfig& cfg, double epsilon,
-                                   physics::Rng& rng, int max_cycles = kMaxEpisodeCycles);
+                                   physics::Rng& rng, int max_cycles = skills::kInterceptHorizon);
 
 /// Runs MB (the paper's Algorithm 1) from `start`, an action from cfg's set taken uniformly at
 /// random instead with probability epsilon; recorded like runTrainingEpisode (cost 1 per cycle,
 /// turns cost cfg.turn_cost_factor).
 TrainingEpisode runTeacherEpisode(const physics::Model& model, const physics::Model& noise_free,
                                   const skills::SimState& start, const skills::LearntActionConfig& cfg,
-                                  double epsilon, physics::Rng& rng, int max_cycles = kMaxEpisodeCycles);
+                                  double epsilon, physics::Rng& rng,
+                                  int max_cycles = skills::kInterceptHorizon);
 
-/// Length of a greedy episode only (no recording), benchmark convention.
+/// Length of a greedy episode only (no recording): InterceptEnv::cycles() (the limit on
+/// failure).
 int greedyEpisodeCycles(const physics::Model& model, const physics::Model& noise_free,
                         const skills::SimState& start, const valuefn::ValueFunction& v,
                         const skills::LearntActionConfig& cfg, physics::Rng& rng);

@@ -113,29 +113,29 @@ CurvePoint curveFromJson(const json& j) {
     return p;
 }
 
-int mbRollout(const ph::Model& nf, skills::SimState s, int* turns) {
+/// MB's noise-free episode from s: its cycles (the limit on failure) and, in *turns, how many
+/// of its commands were turns.
+int mbRollout(const ph::Model& nf, const skills::SimState& s, int* turns) {
     skills::MbPolicy mb(skills::TurnTolerance{});
     skills::InterceptContext ctx;
     ctx.model = &nf;
     ph::Rng rng(0);
+    skills::InterceptEnv env(nf, rng);
+    env.reset(s);
     int t = 0;
-    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
-        if (s.kickable(nf)) {
-            if (turns) *turns = t;
-            return k;
-        }
-        ctx.self = s.self;
-        ctx.ball = s.ball;
+    while (!env.done()) {
+        ctx.self = env.state().self;
+        ctx.ball = env.state().ball;
         const auto cmd = mb.decide(ctx).command;
         t += std::holds_alternative<ph::Turn>(cmd);
-        s.advance(nf, cmd, rng);
+        env.step(cmd);
     }
     if (turns) *turns = t;
-    return kMaxEpisodeCycles;
+    return env.cycles();
 }
 
 int mbCycles(const ph::Model& nf, const Situation& sit) {
-    return mbRollout(nf, simStateOfSituation(sit), nullptr);
+    return mbRollout(nf, skills::simStateOf(sit, nf), nullptr);
 }
 
 /// api's extra training states around a visited state s: successors of successor_samples
@@ -410,7 +410,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xB70ADULL,
                                      static_cast<std::uint64_t>(st_.iteration) * 1000003ULL + i));
         const Situation s = drawCanonicalSituation(rng, nf_, i, cfg_.random_dist_min, cfg_.random_dist_max);
-        pushAt({simStateOfSituation(s), inf, inf, 0.0});
+        pushAt({skills::simStateOf(s, nf_), inf, inf, 0.0});
     }
     if (cfg_.teacher == "mb") {
         // MB's realised cost-to-go: a fixed policy, so computed once per buffered state.
@@ -418,7 +418,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
             auto& e = buffer_[added[j]];
             int turns = 0;
             const int c = mbRollout(nf_, e.s, &turns);
-            e.mb_cycles = c >= kMaxEpisodeCycles ? inf : c;
+            e.mb_cycles = c >= skills::kInterceptHorizon ? inf : c;
             e.mb_turns = turns;
         });
     }
@@ -429,9 +429,9 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
         std::vector<skills::LearntAction> actions;
         const auto& e = buffer_[i];
         // api does not bootstrap: a state nobody reached the ball from costs the limit.
-        const double backup = api ? double(kMaxEpisodeCycles)
+        const double backup = api ? double(skills::kInterceptHorizon)
                                   : std::clamp(skills::greedyLookahead(nf_, e.s, *v_, a, actions), 0.0,
-                                               double(kMaxEpisodeCycles));
+                                               double(skills::kInterceptHorizon));
         // mc: the best realised return known for this state (the learner's, and MB's with a
         // teacher), falling back to the backup where none is known; min: also the backup.
         double t = cfg_.target == "mc" || api ? e.ret : cfg_.target == "min" ? std::min(backup, e.ret) : backup;
@@ -458,13 +458,13 @@ void Trainer::evaluate(CurvePoint& p) {
     std::vector<int> cyc(heldout_.size());
     forEach(heldout_.size(), [&](std::size_t i) {
         ph::Rng rng(0);
-        cyc[i] = greedyEpisodeCycles(nf_, nf_, simStateOfSituation(heldout_[i]), *v_, a, rng);
+        cyc[i] = greedyEpisodeCycles(nf_, nf_, skills::simStateOf(heldout_[i], nf_), *v_, a, rng);
     });
     double sum = 0.0;
     int fails = 0;
     for (int c : cyc) {
         sum += c;
-        fails += c >= kMaxEpisodeCycles;
+        fails += c >= skills::kInterceptHorizon;
     }
     p.eval_mean = sum / static_cast<double>(cyc.size());
     p.eval_failures = fails;
@@ -482,7 +482,7 @@ void Trainer::probeWeak() {
         ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0x5EEDULL, static_cast<std::uint64_t>(st_.iteration) * 100003ULL + i));
         sits[i] = drawCanonicalSituation(rng, nf_, static_cast<std::int64_t>(i));
         ph::Rng r0(0);
-        const int l = greedyEpisodeCycles(nf_, nf_, simStateOfSituation(sits[i]), *v_, a, r0);
+        const int l = greedyEpisodeCycles(nf_, nf_, skills::simStateOf(sits[i], nf_), *v_, a, r0);
         loss[i] = l - mbCycles(nf_, sits[i]);
     });
     for (std::size_t i = 0; i < sits.size(); ++i) sampler_->addWeak(sits[i], loss[i]);
@@ -505,7 +505,7 @@ bool Trainer::iterate() {
         forEach(eps.size(), [&](std::size_t i) {
             const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
             ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
-            const auto start = simStateOfSituation(starts[b0 + i]);
+            const auto start = skills::simStateOf(starts[b0 + i], model_);
             eps[i] = cfg_.algorithm == "api" && st_.iteration == 0
                          ? runTeacherEpisode(model_, nf_, start, a, cfg_.epsilon, rng, cfg_.max_train_cycles)
                          : runTrainingEpisode(model_, nf_, start, *v_, a, cfg_.epsilon, rng,

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "valuefn/intercept_state.h"
+#include "skills/intercept/intercept_env.h"
 #include "skills/intercept/intercept_factory.h"
 #include "skills/intercept/learnt_policy.h"
 #include "skills/intercept/sim.h"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/mb_policy.h"
 
+#include "skills/intercept/intercept_env.h"
+
 namespace rc2d::skills {
 
 InterceptDecision MbPolicy::decide(const InterceptContext& ctx) {

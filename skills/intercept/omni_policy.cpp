@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/physics/control.h"
+#include "skills/intercept/intercept_env.h"
 
 namespace rc2d::skills {
 

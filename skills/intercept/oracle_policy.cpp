@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/physics/control.h"
+#include "skills/intercept/intercept_env.h"
 
 namespace rc2d::skills {
 
@@ -92,21 +93,19 @@ void OraclePolicy::searchSeeds(const InterceptContext& ctx, Plan& best) {
     std::vector<ph::BodyCommand> seq;
     for (auto& seed : seeds_) {
         seed->reset();
-        SimState s = simStateOf(ctx);
         seq.clear();
-        // Only strictly better arrivals are worth keeping.
-        const int limit = best.cycles >= 0 ? best.cycles - 1 : kInterceptHorizon;
-        for (int j = 0; j <= limit; ++j) {
-            if (s.kickable(model)) {
-                best.cycles = j;
-                best.commands = seq;
-                break;
-            }
-            if (j == limit) break;
-            InterceptContext c{ctx.model, s.self, s.ball, ctx.action_set};
-            const ph::BodyCommand cmd = seed->decide(c).command;
-            seq.push_back(cmd);
-            s.advance(model, cmd, rng);
+        // Only strictly better arrivals are worth keeping: the episode ends one cycle before
+        // the incumbent.
+        InterceptEnv env(model, rng, best.cycles >= 0 ? best.cycles - 1 : kInterceptHorizon);
+        env.reset(simStateOf(ctx));
+        while (!env.done()) {
+            const InterceptContext c{ctx.model, env.state().self, env.state().ball, ctx.action_set};
+            seq.push_back(seed->decide(c).command);
+            env.step(seq.back());
+        }
+        if (env.success()) {
+            best.cycles = env.cycles();
+            best.commands = seq;
         }
     }
 }

@@ -11,7 +11,9 @@
 
 namespace rc2d::skills {
 
-/// How far ahead planners look, cycles: the episode limit of docs/intercept-benchmark.md.
+/// The episode limit of docs/intercept-benchmark.md, cycles: the one constant for the
+/// evaluation, the trainer and the replay (InterceptEnv's default limit) and how far ahead the
+/// planners look.
 inline constexpr int kInterceptHorizon = 100;
 
 /// The small copyable prediction state every intercept planner steps forward: one ball and the
@@ -63,17 +65,5 @@ struct TurnTolerance {
 /// else dash at full power forwards.
 physics::BodyCommand turnOrDash(const physics::Model& model, const physics::PlayerState& self,
                                 geom::Vec2 target, const TurnTolerance& tol);
-
-/// Simulates `rule` (a callable SimState -> BodyCommand) from s for at most `cycles` cycles and
-/// returns the first cycle j in [0, cycles] at whose start the ball is kickable, or -1.
-template <class Rule>
-int rollout(const physics::Model& model, SimState s, int cycles, Rule&& rule, physics::Rng& rng) {
-    for (int j = 0; j <= cycles; ++j) {
-        if (s.kickable(model)) return j;
-        if (j == cycles) break;
-        s.advance(model, rule(s, j), rng);
-    }
-    return -1;
-}
 
 }  // namespace rc2d::skills

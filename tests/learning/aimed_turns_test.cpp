@@ -24,23 +24,23 @@ int mbCycles(const ph::Model& m, skills::SimState s) {
     skills::InterceptContext ctx;
     ctx.model = &m;
     ph::Rng rng(0);
-    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
+    for (int k = 0; k < skills::kInterceptHorizon; ++k) {
         if (s.kickable(m)) return k;
         ctx.self = s.self;
         ctx.ball = s.ball;
         s.advance(m, mb.decide(ctx).command, rng);
     }
-    return kMaxEpisodeCycles;
+    return skills::kInterceptHorizon;
 }
 
 /// Greedy over Q(a) = 1 + MB's cycles from the successor, first minimum wins.
 int rolloutCycles(const ph::Model& m, skills::SimState s, const skills::LearntActionConfig& cfg) {
     std::vector<skills::LearntAction> actions;
     ph::Rng rng(0);
-    for (int k = 0; k < kMaxEpisodeCycles; ++k) {
+    for (int k = 0; k < skills::kInterceptHorizon; ++k) {
         if (s.kickable(m)) return k;
         skills::buildLearntActions(m, s, cfg, actions);
-        int best = kMaxEpisodeCycles + 1;
+        int best = skills::kInterceptHorizon + 1;
         skills::SimState next = s;
         for (const auto& a : actions) {
             skills::SimState n = s;
@@ -53,7 +53,7 @@ int rolloutCycles(const ph::Model& m, skills::SimState s, const skills::LearntAc
         }
         s = next;
     }
-    return kMaxEpisodeCycles;
+    return skills::kInterceptHorizon;
 }
 
 TEST(AimedTurns, GreedyOverMbsExactValueIsNeverSlowerThanMb) {
@@ -66,7 +66,7 @@ TEST(AimedTurns, GreedyOverMbsExactValueIsNeverSlowerThanMb) {
     grid.aimed_turns = 0;
     std::vector<int> mb(sits.size()), with(sits.size()), without(sits.size());
     parallelFor(sits.size(), 2, [&](std::size_t i) {
-        const auto s0 = simStateOfSituation(sits[i]);
+        const auto s0 = skills::simStateOf(sits[i], model);
         mb[i] = mbCycles(model, s0);
         with[i] = rolloutCycles(model, s0, aimed);
         without[i] = rolloutCycles(model, s0, grid);

@@ -87,8 +87,8 @@ TEST(Evaluation, ActionSetIsEnforced) {
     physics::Rng rng(1);
     const EpisodeTrace t = runEpisode(sideways, s, env, env, rng, {});
     EXPECT_FALSE(t.result.success);  // replaced by no command, the player never moves
-    EXPECT_EQ(t.result.cycles, kMaxEpisodeCycles);
-    EXPECT_EQ(t.action_violations, kMaxEpisodeCycles);
+    EXPECT_EQ(t.result.cycles, skills::kInterceptHorizon);
+    EXPECT_EQ(t.action_violations, skills::kInterceptHorizon);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 
 #include "skills/intercept/auto_policy.h"
 #include "skills/intercept/intercept_factory.h"
-#include "skills/intercept/sim.h"
+#include "skills/intercept/intercept_env.h"
 
 namespace rc2d::skills {
 namespace {
