@@ -17,13 +17,6 @@ namespace rc2d::skills {
 
 namespace {
 
-std::map<std::string, PolicyMaker>& extraMakers() {
-    // Owned by the factory's users via registerInterceptPolicy; function-local, not a global
-    // object with an unknown initialisation order.
-    static std::map<std::string, PolicyMaker> makers;
-    return makers;
-}
-
 void rejectUnknown(const std::string& name, const PolicyOptions& options,
                    std::initializer_list<const char*> known) {
     for (const auto& [k, v] : options) {
@@ -87,55 +80,75 @@ std::vector<PolicySpec> defaultComparisonSpecs() {
     return {{"mb", {}}, {"mb", {{"eps_deg", "5"}}}, {"cmu", {}}, {"newton", {}}, {"omni", {}}};
 }
 
+namespace {
+
+std::unique_ptr<InterceptPolicy> makeMb(const PolicyOptions& options) {
+    rejectUnknown("mb", options, {"eps_deg"});
+    const std::string label = options.count("eps_deg") ? "mb:eps_deg=" + options.at("eps_deg")
+                                                       : "mb";
+    return std::make_unique<MbPolicy>(toleranceFrom("mb", options), label);
+}
+
+std::unique_ptr<InterceptPolicy> makeCmu(const PolicyOptions& options) {
+    rejectUnknown("cmu", options, {"eps_deg"});
+    return std::make_unique<CmuPolicy>(toleranceFrom("cmu", options));
+}
+
+std::unique_ptr<InterceptPolicy> makeNewton(const PolicyOptions& options) {
+    rejectUnknown("newton", options, {"eps_deg"});
+    return std::make_unique<NewtonPolicy>(toleranceFrom("newton", options));
+}
+
+std::unique_ptr<InterceptPolicy> makeOmni(const PolicyOptions& options) {
+    rejectUnknown("omni", options, {});
+    return std::make_unique<OmniPolicy>();
+}
+
+std::unique_ptr<InterceptPolicy> makeOracle(const PolicyOptions& options) {
+    const std::string name = "oracle";
+    rejectUnknown(name, options, {"seeds", "max_turn_cycles", "theta_step_deg"});
+    std::vector<PolicySpec> seed_specs = defaultComparisonSpecs();
+    if (auto it = options.find("seeds"); it != options.end()) {
+        seed_specs.clear();
+        if (it->second != "none") {
+            // '+' separates seeds inside one option value: seeds=mb+cmu
+            std::stringstream ss(it->second);
+            std::string one;
+            while (std::getline(ss, one, '+')) seed_specs.push_back(parsePolicySpec(one));
+        }
+    }
+    std::vector<std::unique_ptr<InterceptPolicy>> seeds;
+    for (const auto& s : seed_specs) {
+        if (s.name == "oracle") throw std::invalid_argument("the oracle cannot seed itself");
+        seeds.push_back(makeInterceptPolicy(s));
+    }
+    OracleGrid grid;
+    if (auto it = options.find("max_turn_cycles"); it != options.end())
+        grid.max_turn_cycles = static_cast<int>(number(name, it->first, it->second));
+    if (auto it = options.find("theta_step_deg"); it != options.end())
+        grid.theta_step_deg = number(name, it->first, it->second);
+    return std::make_unique<OraclePolicy>(std::move(grid), std::move(seeds));
+}
+
+/// The one name table: every policy makeInterceptPolicy knows, in interceptPolicyNames order.
+/// learnt and auto are listed here, not self-registered: a static registration in a static
+/// library is dropped by the linker from any binary that references nothing else in its file.
+struct PolicyEntry {
+    const char* name;
+    std::unique_ptr<InterceptPolicy> (*make)(const PolicyOptions&);
+};
+const PolicyEntry kPolicies[] = {
+    {"mb", makeMb},         {"cmu", makeCmu},       {"newton", makeNewton},
+    {"omni", makeOmni},     {"oracle", makeOracle}, {"learnt", makeLearntPolicy},
+    {"auto", makeAutoPolicy},
+};
+
+}  // namespace
+
 std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const std::string& name,
                                                      const PolicyOptions& options) {
-    if (name == "mb") {
-        rejectUnknown(name, options, {"eps_deg"});
-        const std::string label = options.count("eps_deg") ? "mb:eps_deg=" + options.at("eps_deg")
-                                                           : "mb";
-        return std::make_unique<MbPolicy>(toleranceFrom(name, options), label);
-    }
-    if (name == "cmu") {
-        rejectUnknown(name, options, {"eps_deg"});
-        return std::make_unique<CmuPolicy>(toleranceFrom(name, options));
-    }
-    if (name == "newton") {
-        rejectUnknown(name, options, {"eps_deg"});
-        return std::make_unique<NewtonPolicy>(toleranceFrom(name, options));
-    }
-    if (name == "omni") {
-        rejectUnknown(name, options, {});
-        return std::make_unique<OmniPolicy>();
-    }
-    if (name == "oracle") {
-        rejectUnknown(name, options, {"seeds", "max_turn_cycles", "theta_step_deg"});
-        std::vector<PolicySpec> seed_specs = defaultComparisonSpecs();
-        if (auto it = options.find("seeds"); it != options.end()) {
-            seed_specs.clear();
-            if (it->second != "none") {
-                // '+' separates seeds inside one option value: seeds=mb+cmu
-                std::stringstream ss(it->second);
-                std::string one;
-                while (std::getline(ss, one, '+')) seed_specs.push_back(parsePolicySpec(one));
-            }
-        }
-        std::vector<std::unique_ptr<InterceptPolicy>> seeds;
-        for (const auto& s : seed_specs) {
-            if (s.name == "oracle") throw std::invalid_argument("the oracle cannot seed itself");
-            seeds.push_back(makeInterceptPolicy(s));
-        }
-        OracleGrid grid;
-        if (auto it = options.find("max_turn_cycles"); it != options.end())
-            grid.max_turn_cycles = static_cast<int>(number(name, it->first, it->second));
-        if (auto it = options.find("theta_step_deg"); it != options.end())
-            grid.theta_step_deg = number(name, it->first, it->second);
-        return std::make_unique<OraclePolicy>(std::move(grid), std::move(seeds));
-    }
-    // learnt and auto are named here, not self-registered: a static registration in a static
-    // library is dropped by the linker from any binary that references nothing else in its file.
-    if (name == "learnt") return makeLearntPolicy(options);
-    if (name == "auto") return makeAutoPolicy(options);
-    if (auto it = extraMakers().find(name); it != extraMakers().end()) return it->second(options);
+    for (const PolicyEntry& e : kPolicies)
+        if (name == e.name) return e.make(options);
     throw std::invalid_argument("unknown intercept policy '" + name + "'");
 }
 
@@ -143,15 +156,9 @@ std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const PolicySpec& spec) {
     return makeInterceptPolicy(spec.name, spec.options);
 }
 
-bool registerInterceptPolicy(const std::string& name, PolicyMaker maker) {
-    for (const auto& n : {"mb", "cmu", "newton", "omni", "oracle", "learnt", "auto"})
-        if (name == n) return false;
-    return extraMakers().emplace(name, std::move(maker)).second;
-}
-
 std::vector<std::string> interceptPolicyNames() {
-    std::vector<std::string> names{"mb", "cmu", "newton", "omni", "oracle", "learnt", "auto"};
-    for (const auto& [n, m] : extraMakers()) names.push_back(n);
+    std::vector<std::string> names;
+    for (const PolicyEntry& e : kPolicies) names.emplace_back(e.name);
     return names;
 }
 

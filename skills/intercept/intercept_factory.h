@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <functional>
+#include <functional>  // kept for the includers that rely on it
 #include <map>
 #include <memory>
 #include <string>
@@ -36,12 +36,7 @@ std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const std::string& name,
 /// Same from a parsed spec.
 std::unique_ptr<InterceptPolicy> makeInterceptPolicy(const PolicySpec& spec);
 
-/// A maker for an extra policy (the learnt one registers itself here or in the factory table).
-using PolicyMaker = std::function<std::unique_ptr<InterceptPolicy>(const PolicyOptions&)>;
-/// Registers an extra policy name; returns false if the name is taken.
-bool registerInterceptPolicy(const std::string& name, PolicyMaker maker);
-
-/// Every name makeInterceptPolicy accepts (built-ins first, then registered ones).
+/// Every name makeInterceptPolicy accepts, from its one name table.
 std::vector<std::string> interceptPolicyNames();
 
 /// The non-oracle policies of `rc2d eval --policy all` and the oracle's default seeds:
