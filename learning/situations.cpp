@@ -75,15 +75,7 @@ std::vector<Situation> generateSituations(int count, std::uint64_t seed,
 std::string situationToJson(const Situation& s) {
     nlohmann::ordered_json j;
     j["id"] = s.id;
-    j["ball_x"] = s.ball_x;
-    j["ball_y"] = s.ball_y;
-    j["ball_vx"] = s.ball_vx;
-    j["ball_vy"] = s.ball_vy;
-    j["player_x"] = s.player_x;
-    j["player_y"] = s.player_y;
-    j["player_vx"] = s.player_vx;
-    j["player_vy"] = s.player_vy;
-    j["player_body_dir"] = s.player_body_dir;
+    putSituationState(j, s);
     const Situation d;
     if (s.player_type != d.player_type) j["player_type"] = s.player_type;
     if (s.stamina != d.stamina) j["stamina"] = s.stamina;
@@ -124,6 +116,7 @@ SituationParse situationFromJson(std::string_view line) {
     num("player_vy", s.player_vy, true);
     num("player_body_dir", s.player_body_dir, true);
     num("player_type", type, false);
+    r.has_player_type = j.contains("player_type");
     num("stamina", s.stamina, false);
     num("effort", s.effort, false);
     num("recovery", s.recovery, false);
@@ -160,13 +153,16 @@ SituationSet readSituations(const std::string& path) {
         if (!p.ok()) {
             set.error = path + ":" + std::to_string(n) + ": " + p.error;
             set.situations.clear();
+            set.has_player_type.clear();
             return set;
         }
         set.situations.push_back(p.situation);
+        set.has_player_type.push_back(p.has_player_type);
     }
     if (in.bad()) {
         set.error = path + ":" + std::to_string(n + 1) + ": read error";
         set.situations.clear();
+        set.has_player_type.clear();
     } else if (set.situations.empty()) {
         set.error = path + ": no situations (the file is empty)";
     }

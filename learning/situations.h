@@ -23,10 +23,27 @@ std::vector<Situation> generateSituations(int count, std::uint64_t seed,
 /// One JSON object on one line, the benchmark's keys (player_type etc. only when not default).
 std::string situationToJson(const Situation& s);
 
+/// Puts the nine state keys of the benchmark format (ball_x ... player_body_dir), in its order,
+/// into the JSON object j, from any struct with those members (a Situation, the rig's observed
+/// start).
+template <class Json, class State>
+void putSituationState(Json& j, const State& s) {
+    j["ball_x"] = s.ball_x;
+    j["ball_y"] = s.ball_y;
+    j["ball_vx"] = s.ball_vx;
+    j["ball_vy"] = s.ball_vy;
+    j["player_x"] = s.player_x;
+    j["player_y"] = s.player_y;
+    j["player_vx"] = s.player_vx;
+    j["player_vy"] = s.player_vy;
+    j["player_body_dir"] = s.player_body_dir;
+}
+
 /// A situation, or an error message naming the problem.
 struct SituationParse {
     Situation situation;
-    std::string error;  ///< empty on success
+    bool has_player_type = false;  ///< the line named a "player_type"
+    std::string error;             ///< empty on success
     bool ok() const { return error.empty(); }
 };
 /// Parses one JSON Lines record; the required keys must be numbers (id and player_type
@@ -36,6 +53,7 @@ SituationParse situationFromJson(std::string_view line);
 /// A set read from a file, or an error naming the file and line.
 struct SituationSet {
     std::vector<Situation> situations;
+    std::vector<bool> has_player_type;  ///< per situation: its line named a "player_type"
     std::string error;  ///< empty on success
     bool ok() const { return error.empty(); }
 };

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "learning/situations.h"
+
 namespace rc2d::rig {
 
 using nlohmann::ordered_json;
@@ -43,15 +45,7 @@ ordered_json consistencyJson(const StartConsistency& c) {
 
 ordered_json stateJson(const StartState& s) {
     ordered_json j;
-    j["ball_x"] = s.ball_x;
-    j["ball_y"] = s.ball_y;
-    j["ball_vx"] = s.ball_vx;
-    j["ball_vy"] = s.ball_vy;
-    j["player_x"] = s.player_x;
-    j["player_y"] = s.player_y;
-    j["player_vx"] = s.player_vx;
-    j["player_vy"] = s.player_vy;
-    j["player_body_dir"] = s.player_body_dir;
+    learn::putSituationState(j, s);  // the situation's keys, in its order
     return j;
 }
 

@@ -1,41 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "rig/situation_file.h"
 
-#include <fstream>
-
-#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "learning/situations.h"
 
 namespace rc2d::rig {
 
 BenchSituationSet readBenchSituations(const std::string& path) {
+    // learning's reader and its errors; only the per-line player_type flag is the rig's own.
+    learn::SituationSet read = learn::readSituations(path);
     BenchSituationSet set;
-    std::ifstream in(path);
-    if (!in) {
-        set.error = path + ": cannot open";
-        return set;
-    }
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-        ++n;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        const learn::SituationParse p = learn::situationFromJson(line);
-        if (!p.ok()) {
-            set.error = path + ":" + std::to_string(n) + ": " + p.error;
-            set.situations.clear();
-            return set;
-        }
-        const auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-        set.situations.push_back({p.situation, j.is_object() && j.contains("player_type")});
-    }
-    if (in.bad()) {
-        set.error = path + ": read error";
-        set.situations.clear();
-    } else if (set.situations.empty()) {
-        set.error = path + ": no situations in the file";
-    }
+    set.error = std::move(read.error);
+    for (std::size_t i = 0; i < read.situations.size(); ++i)
+        set.situations.push_back({read.situations[i], read.has_player_type[i]});
     return set;
 }
 

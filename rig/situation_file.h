@@ -22,8 +22,8 @@ struct BenchSituationSet {
     bool ok() const { return error.empty(); }
 };
 
-/// Reads a JSON Lines situation file (blank lines skipped). An unreadable file, a bad line or
-/// a file without any situation is an error.
+/// Reads a JSON Lines situation file with learn::readSituations (blank lines skipped). An
+/// unreadable file, a bad line or a file without any situation is an error.
 BenchSituationSet readBenchSituations(const std::string& path);
 
 }  // namespace rc2d::rig

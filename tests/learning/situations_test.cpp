@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "learning/situations.h"
 
@@ -74,9 +78,29 @@ TEST(Situations, JsonLinesRoundTripIsExact) {
     const SituationSet back = readSituations(path);
     ASSERT_TRUE(back.ok()) << back.error;
     ASSERT_EQ(back.situations.size(), set.size());
-    for (std::size_t i = 0; i < set.size(); ++i)
+    ASSERT_EQ(back.has_player_type.size(), set.size());
+    for (std::size_t i = 0; i < set.size(); ++i) {
         EXPECT_TRUE(sameSituation(set[i], back.situations[i])) << i;
+        // player_type is written only when not the default type 0.
+        EXPECT_EQ(back.has_player_type[i], i == 3) << i;
+    }
     std::remove(path.c_str());
+}
+
+TEST(Situations, TheStateKeysInTheBenchmarksOrder) {
+    Situation s;
+    s.ball_x = 1.5;
+    s.player_body_dir = -90.0;
+    nlohmann::ordered_json j;
+    putSituationState(j, s);
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    EXPECT_EQ(keys, (std::vector<std::string>{"ball_x", "ball_y", "ball_vx", "ball_vy", "player_x",
+                                              "player_y", "player_vx", "player_vy",
+                                              "player_body_dir"}));
+    EXPECT_EQ(j["ball_x"], 1.5);
+    EXPECT_EQ(j["player_body_dir"], -90.0);
+    EXPECT_EQ(situationToJson(s).find(j.dump().substr(1, j.dump().size() - 2)), 8u);
 }
 
 TEST(Situations, ParsesTheDocumentedExampleAndDefaults) {
