@@ -39,7 +39,7 @@ struct BenchOptions {
     std::string server_logs;         ///< directory for rcg/rcl; empty: logs off
     std::vector<std::string> server_args;  ///< extra server::key=value
     // The protocol.
-    int horizon = 100;
+    int horizon = skills::kInterceptHorizon;
     int park_cycles = 1;
     int max_retries = 3;
     double cmd_delay_ms = 20.0;

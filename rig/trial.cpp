@@ -154,14 +154,17 @@ TrialStep Trial::run(const Observation& obs) {
     const double d = ballDistance(obs);
     result_.min_dist = std::min(result_.min_dist, d);
     if (obs.me->kicking && !result_.kicked_at) result_.kicked_at = n;
+    // The intercept environment's episode rule (kickable first, also at the limit; then the
+    // limit), with the referee's end of play_on in between.
+    const skills::EpisodeEnd rule = skills::episodeEnd(n, d <= cfg_.kickable_area, cfg_.horizon);
     std::optional<TrialStatus> end;
-    if (d <= cfg_.kickable_area) {
+    if (rule == skills::EpisodeEnd::Kickable) {
         end = TrialStatus::Ok;
         result_.cycles = n;
     } else if (obs.referee && *obs.referee != "play_on") {
         end = TrialStatus::Playmode;
         result_.playmode = *obs.referee;
-    } else if (n >= cfg_.horizon) {
+    } else if (rule == skills::EpisodeEnd::Limit) {
         end = TrialStatus::Timeout;
     }
     if (!end) return {};

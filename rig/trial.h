@@ -16,6 +16,7 @@
 #include "learning/episode.h"
 #include "net/protocol/trainer_commands.h"
 #include "rig/start_check.h"
+#include "skills/intercept/intercept_env.h"
 
 namespace rc2d::rig {
 
@@ -28,7 +29,7 @@ struct TrialConfig {
     int unum = 2;
     int player_type = 0;           ///< recorded in the result
     std::optional<int> change_type;  ///< send (change_player_type TEAM UNUM T) with the first park
-    int horizon = 100;             ///< cycles; at n >= horizon the trial is a timeout
+    int horizon = skills::kInterceptHorizon;  ///< cycles; at n >= horizon the trial is a timeout
     int park_cycles = 1;           ///< thinks between PARK and LAUNCH (>= 1)
     int max_retries = 3;           ///< set-up retries before setup_failed
     int max_frozen_waits = 30;     ///< re-parks while the player is tackle/foul-frozen
