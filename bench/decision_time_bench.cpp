@@ -22,6 +22,7 @@
 #include "learning/situations.h"
 #include "sim/physics/formulas.h"
 #include "sim/physics/step.h"
+#include "skills/intercept/intercept_env.h"
 #include "skills/intercept/intercept_factory.h"
 
 namespace {
@@ -72,21 +73,18 @@ int main(int argc, char** argv) {
         for (int i = 0; i < n; ++i) {
             const auto& s = sits.situations[static_cast<std::size_t>(i)];
             ph::Rng rng(ph::Rng::seedFor(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(s.id)));
-            ph::BallState ball = learn::ballStateOf(s);
-            std::array<ph::PlayerState, 1> players{learn::playerStateOf(s, env)};
-            std::array<ph::PlayerCommands, 1> commands;
+            skills::InterceptEnv episode(env, rng);
+            episode.reset(s);
             policy->reset();
-            for (int k = 0; k < learn::kMaxEpisodeCycles; ++k) {
-                if (ph::ballKickable(env, ball, players[0])) break;
+            while (!episode.done()) {
+                const auto& st = episode.state();
                 const double c0 = threadCpuUs();
                 const auto w0 = std::chrono::steady_clock::now();
-                const auto d = skills::decideIntercept(*policy, plan, players[0], ball, set, nullptr, &env);
+                const auto d = skills::decideIntercept(*policy, plan, st.self, st.ball, set, nullptr, &env);
                 const auto w1 = std::chrono::steady_clock::now();
                 cpu.push_back(threadCpuUs() - c0);
                 wall.push_back(std::chrono::duration<double, std::micro>(w1 - w0).count());
-                commands[0].body = d.command;
-                ph::step(env, ball, std::span<ph::PlayerState>(players),
-                         std::span<const ph::PlayerCommands>(commands), rng);
+                episode.step(d.command);
                 ++cycles;
             }
         }
