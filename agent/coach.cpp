@@ -21,10 +21,6 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
-std::string_view stripNul(std::string_view s) {
-    while (!s.empty() && (s.back() == '\0' || s.back() == '\n' || s.back() == ' ')) s.remove_suffix(1);
-    return s;
-}
 
 // The warnings OnlineCoach::change_player_type answers a substitution with.
 const std::set<std::string, std::less<>> kSubstitutionWarnings{
@@ -45,7 +41,7 @@ CoachSession::CoachSession(std::string team, std::array<team::RoleKind, 11> role
 std::string CoachSession::initCommand() const { return net::olcoach::toString(net::olcoach::Init{team_, 19}); }
 
 std::vector<std::string> CoachSession::handle(std::string_view datagram) {
-    const std::string_view text = stripNul(datagram);
+    const std::string_view text = net::datagramText(datagram);
     ++stats_.messages;
     std::vector<std::string> out;
     // The online coach receives the trainer's messages (init, parameters, see_global, hear,

@@ -21,10 +21,6 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
-std::string_view stripNul(std::string_view s) {
-    while (!s.empty() && (s.back() == '\0' || s.back() == '\n' || s.back() == ' ')) s.remove_suffix(1);
-    return s;
-}
 
 double msSince(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -124,7 +120,7 @@ void Player::checkCounters(const net::SenseBody& sb) {
 }
 
 void Player::handle(std::string_view raw) {
-    const std::string_view text = stripNul(raw);
+    const std::string_view text = net::datagramText(raw);
     record('R', text);
     auto parsed = net::parseServerMessage(text);
     if (!parsed) {

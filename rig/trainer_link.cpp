@@ -12,11 +12,6 @@ namespace rc2d::rig {
 namespace {
 constexpr auto kPoll = std::chrono::milliseconds(200);
 constexpr std::size_t kMaxErrors = 50;
-
-std::string_view stripNul(std::string_view s) {
-    while (!s.empty() && (s.back() == '\0' || s.back() == '\n')) s.remove_suffix(1);
-    return s;
-}
 }  // namespace
 
 TrainerLink::TrainerLink(const std::string& host, std::uint16_t port) : udp_(host, port) {}
@@ -57,7 +52,7 @@ bool TrainerLink::connect(std::chrono::milliseconds timeout) {
                 return false;
             }
             if (r.status != net::RecvStatus::Ok) break;
-            const std::string_view text = stripNul(r.data);
+            const std::string_view text = net::datagramText(r.data);
             if (log_) log_('R', text);
             const auto msg = net::parseTrainerMessage(text);
             if (msg.ok() && std::holds_alternative<net::InitReply>(*msg) &&
@@ -106,7 +101,7 @@ WaitResult TrainerLink::waitThink(std::chrono::milliseconds timeout) {
             case net::RecvStatus::Timeout: continue;
             case net::RecvStatus::Ok: break;
         }
-        const std::string_view text = stripNul(r.data);
+        const std::string_view text = net::datagramText(r.data);
         if (text == "(think)") {
             ++thinks_;
             if (log_) log_('R', text);

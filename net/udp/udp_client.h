@@ -17,6 +17,13 @@ enum class RecvStatus {
     Error,        ///< a socket error; RecvResult::error says which
 };
 
+/// The text of a server datagram: the server ends every message with a NUL (and some with a
+/// newline or a space); those trailing bytes are not part of the s-expression.
+inline std::string_view datagramText(std::string_view s) {
+    while (!s.empty() && (s.back() == '\0' || s.back() == '\n' || s.back() == ' ')) s.remove_suffix(1);
+    return s;
+}
+
 struct RecvResult {
     RecvStatus status = RecvStatus::Timeout;
     std::string data;   ///< the datagram bytes, verbatim (no NUL stripping)
