@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/params/formulas.h"
+#include "sim/physics/formulas.h"
 #include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
@@ -218,8 +219,8 @@ std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptio
             const double v_end = std::clamp(0.3 + 0.02 * d, 0.4, 1.0);
             const double dir = (target - v.ball.pos).angleRad();
             const double v_max = maxSpeedTowards(v.self, v.ball, dir);
-            const double v0 = std::min(v_end + d * (1.0 - decay), v_max);
-            if (v0 / (1.0 - decay) < d + 0.5) continue;  // cannot get there
+            const double v0 = std::min(v_end + d / physics::decayedTravelLimit(decay), v_max);
+            if (v0 * physics::decayedTravelLimit(decay) < d + 0.5) continue;  // cannot get there
             const BallPath path{v.ball.pos, Vec2::polar(v0, dir)};
             Mover rm = moverOf(*reach_, tm, false);
             const auto recv = reach_->cyclesToBall(rm, path, kHorizon);

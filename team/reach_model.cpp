@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/params/formulas.h"
+#include "sim/physics/formulas.h"
 #include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
@@ -23,9 +24,7 @@ constexpr double kFreeAngleRad = geom::degToRad(15.0);
 }  // namespace
 
 Vec2 BallPath::at(int t, double decay) const {
-    // Geometric series of the decayed velocity (MPObject::_inc, no noise).
-    const double f = (1.0 - std::pow(decay, t)) / (1.0 - decay);
-    return pos + vel * f;
+    return pos + vel * physics::decayedTravel(decay, t);
 }
 
 ReachModel::ReachModel(const physics::Model& model)
@@ -72,7 +71,7 @@ namespace {
 bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, const params::PlayerType& type,
               Vec2 target, double tol, int n) {
     // Drift of the current velocity over n cycles.
-    const double drift = (1.0 - std::pow(decay, n)) / (1.0 - decay);
+    const double drift = physics::decayedTravel(decay, n);
     const Vec2 start = m.pos + m.vel * drift;
     const Vec2 to = target - start;
     const double dist = to.norm() - tol;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cmath>
 #include <numbers>
 
 #include "sim/physics/model.h"
@@ -80,6 +81,17 @@ double kickRand(const Model& model, const PlayerState& player);
 
 /// slowness_on_top_for_{left,right}_team when the player is at y < 0, else 1.
 double slownessFactor(const Model& model, const PlayerState& player);
+
+/// How far a velocity carries an object in t cycles, in units of that velocity: the server
+/// moves by the velocity, then decays it (MPObject::_inc, no noise), so the distance is
+/// v (1 + d + ... + d^(t-1)) = v (1 - d^t) / (1 - d). `decay` in (0, 1).
+inline double decayedTravel(double decay, int t) {
+    return (1.0 - std::pow(decay, t)) / (1.0 - decay);
+}
+
+/// The whole distance a velocity carries an object before it stops, in units of that
+/// velocity: 1 / (1 - d), the limit of decayedTravel.
+inline double decayedTravelLimit(double decay) { return 1.0 / (1.0 - decay); }
 
 /// Player::tackle's failure chance with the ball at `rel` in the tackler's body frame:
 /// (|x| / tackle_dist)^e + (|y| / tackle_width)^e, tackle_back_dist for a ball behind, `exponent`
