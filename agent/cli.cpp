@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "agent/cli.h"
 
+#include <cctype>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -97,6 +99,18 @@ CLI::Validator numberIn(double lo, double hi) {
             return {};
         },
         desc);
+}
+
+CLI::Validator teamName() {
+    return CLI::Validator(
+        [](std::string& s) -> std::string {
+            if (s.empty() || s.size() > 15) return "team name must be 1-15 characters";
+            for (char c : s)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+                    return "team name may only hold letters, digits, - and _";
+            return {};
+        },
+        "NAME");
 }
 
 CLI::Validator nonEmptyFile() {

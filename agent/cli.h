@@ -38,5 +38,7 @@ CLI::Validator integerAtLeast(std::int64_t lo);
 CLI::Validator numberIn(double lo, double hi);
 /// Validator: an existing regular file (not a directory) that is not empty.
 CLI::Validator nonEmptyFile();
+/// Validator: a team name the server accepts ([-_a-zA-Z0-9]{1,15}).
+CLI::Validator teamName();
 
 }  // namespace rc2d::agent

@@ -6,12 +6,11 @@
 #include <memory>
 #include <variant>
 
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "agent/cli.h"
 #include "agent/coach.h"
+#include "agent/logging.h"
 #include "agent/subcommand.h"
 #include "team/formation.h"
 
@@ -27,18 +26,7 @@ struct CoachArgs {
 };
 
 std::shared_ptr<spdlog::logger> coachLogger(const CoachArgs& a) {
-    std::vector<spdlog::sink_ptr> sinks;
-    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    sinks.push_back(err);
-    if (!a.log_file.empty()) {
-        err->set_level(spdlog::level::warn);  // the file gets everything, the terminal warnings
-        sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(a.log_file, true));
-    }
-    auto log = std::make_shared<spdlog::logger>(a.opt.team + "-coach", sinks.begin(), sinks.end());
-    log->set_level(spdlog::level::from_str(a.log_level));
-    log->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
-    log->flush_on(spdlog::level::info);
-    return log;
+    return rc2d::agent::makeProcessLogger(a.opt.team + "-coach", a.log_level, a.log_file);
 }
 
 std::function<int()> setupCoach(CLI::App& app) {
@@ -49,13 +37,7 @@ std::function<int()> setupCoach(CLI::App& app) {
         ->check(rc2d::agent::integerIn(1, 65535))
         ->capture_default_str();
     app.add_option("-t,--team", args->opt.team, "team name ([-_a-zA-Z0-9]{1,15}), as the players'")
-        ->check([](const std::string& s) {
-            if (s.empty() || s.size() > 15) return std::string("team name must be 1-15 characters");
-            for (char c : s)
-                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
-                    return std::string("team name may only hold letters, digits, - and _");
-            return std::string();
-        })
+        ->check(rc2d::agent::teamName())
         ->capture_default_str();
     app.add_option("--formation", args->formation,
                    "formation TOML whose roles get the types (default: the players' built-in 4-3-3)")

@@ -6,10 +6,10 @@
 #include <map>
 #include <memory>
 
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "agent/cli.h"
+#include "agent/logging.h"
 #include "agent/player.h"
 #include "agent/subcommand.h"
 
@@ -26,20 +26,8 @@ struct PlayArgs {
 };
 
 std::shared_ptr<spdlog::logger> playerLogger(const PlayArgs& a) {
-    std::vector<spdlog::sink_ptr> sinks;
-    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    sinks.push_back(err);
-    if (!a.log_file.empty()) {
-        // The file gets everything at the chosen level; the terminal only warnings and worse.
-        err->set_level(spdlog::level::warn);
-        sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(a.log_file, true));
-    }
-    auto log = std::make_shared<spdlog::logger>(a.opt.team + (a.opt.goalie ? "-g" : ""),
-                                                sinks.begin(), sinks.end());
-    log->set_level(spdlog::level::from_str(a.log_level));
-    log->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
-    log->flush_on(spdlog::level::info);
-    return log;
+    return rc2d::agent::makeProcessLogger(a.opt.team + (a.opt.goalie ? "-g" : ""), a.log_level,
+                                          a.log_file);
 }
 
 std::function<int()> setupPlay(CLI::App& app) {
@@ -50,13 +38,7 @@ std::function<int()> setupPlay(CLI::App& app) {
         ->check(CLI::Range(1, 65535))
         ->capture_default_str();
     app.add_option("-t,--team", args->opt.team, "team name ([-_a-zA-Z0-9]{1,15})")
-        ->check([](const std::string& s) {
-            if (s.empty() || s.size() > 15) return std::string("team name must be 1-15 characters");
-            for (char c : s)
-                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
-                    return std::string("team name may only hold letters, digits, - and _");
-            return std::string();
-        })
+        ->check(rc2d::agent::teamName())
         ->capture_default_str();
     app.add_flag("-g,--goalie", args->opt.goalie, "connect as the goalie");
     app.add_option("-n,--unum", args->opt.slot,
