@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/physics/control.h"
+#include "sim/physics/formulas.h"
 #include "skills/intercept/intercept_env.h"
 
 namespace rc2d::skills {
@@ -77,7 +78,7 @@ void OraclePolicy::plan(const InterceptContext& ctx) {
     // sequence can make it: skip both searches.
     predictBall(model, ctx.ball, kInterceptHorizon, traj_);
     reachBoundTable(model, ctx.self, kInterceptHorizon, reach_);
-    if (lowerBound(traj_, reach_, ctx.self.pos, kickableArea(model, ctx.self), 0,
+    if (lowerBound(traj_, reach_, ctx.self.pos, skills::kickableArea(model, ctx.self), 0,
                    kInterceptHorizon) <= kInterceptHorizon) {
         searchSeeds(ctx, best);
         searchFamily(ctx, best);
@@ -130,7 +131,7 @@ bool turnPrefix(const ph::Model& model, SimState& s, double theta, int k,
 void OraclePolicy::searchFamily(const InterceptContext& ctx, Plan& best) {
     const ph::Model& model = *ctx.model;
     const int horizon = kInterceptHorizon;
-    const double r_kick = kickableArea(model, ctx.self);
+    const double r_kick = skills::kickableArea(model, ctx.self);
     const bool modern = ctx.action_set == ActionSet::Modern;
     const double p_decay =
         model.types.at(static_cast<std::size_t>(ctx.self.type_index)).player_decay;
@@ -233,7 +234,7 @@ void OraclePolicy::searchFamily(const InterceptContext& ctx, Plan& best) {
         // Aimed sequences: for each target time T the body is turned to face the ball's
         // position at T as seen from where the player's own drift takes it (with small
         // offsets), then dashes run at that point (modern: re-aimed every cycle).
-        const Vec2 origin = idle.self.pos + idle.self.vel * (1.0 / (1.0 - p_decay));
+        const Vec2 origin = idle.self.pos + idle.self.vel * physics::decayedTravelLimit(p_decay);
         for (int T = std::max(lb, k + 1); T < bestLimit() && T <= horizon; ++T) {
             const Vec2 q = traj_[static_cast<std::size_t>(T)];
             if (k == 0 && modern) {
