@@ -28,6 +28,7 @@ struct ReachSummary {
 struct Cycle {
     const TeamView& v;
     const physics::Model& model;
+    const physics::Model& plan_model;  ///< model without its noise, what the policies plan on
     const ReachModel& reach;
     const KickPlanner& planner;
     const Formation& formation;

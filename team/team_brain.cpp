@@ -149,7 +149,7 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         mem.prev_time = v.time;
     }
 
-    detail::Cycle c{v,        *model_, reach_, planner_, formation_, options_,
+    detail::Cycle c{v,        *model_, plan_model_.of(*model_), reach_, planner_, formation_, options_,
                     mem,      intercept_.get(), {}, Situation::Defence, 0.0, false, false};
     const int ban_until = mem.setplay_kick_time + kSetPlayTouchBan;
     c.race = detail::computeRace(v, reach_, v.time < ban_until ? ban_until : -1);
@@ -315,8 +315,7 @@ TeamAction intercept(const Cycle& c) {
         // The policies plan on the noise-free model, as rc2d eval's episodes do (with the
         // server's noisy model mb's ball prediction followed one fixed noise draw); the
         // world's model, with that noise, tells auto to choose by expected cycles under it.
-        const physics::Model plan = c.model.noiseFree();
-        const auto d = skills::decideIntercept(*c.intercept, plan, self, ball,
+        const auto d = skills::decideIntercept(*c.intercept, c.plan_model, self, ball,
                                                c.options.intercept_actions, nullptr, &c.model);
         // No command is a decision too (the ball comes to us): waiting, as in the episode.
         return {d.command, "intercept"};

@@ -64,6 +64,7 @@ private:
     TeamAction decideMode(detail::Cycle& c);
 
     const physics::Model* model_;
+    physics::NoiseFreeCache plan_model_;  ///< model_ without its noise, for the intercept policies
     ReachModel reach_;
     KickPlanner planner_;
     Formation formation_;

@@ -30,4 +30,22 @@ struct Model {
     Model noiseFree() const;
 };
 
+/// A noise-free copy of a model (Model::noiseFree), rebuilt only when the source model changes
+/// (another object, or its player types arrived): planners keep one to plan without drawing
+/// noise while the world they act in is noisy. The source must outlive the cache's result.
+class NoiseFreeCache {
+public:
+    const Model& of(const Model& source) {
+        if (source_ != &source || copy_.types.size() != source.types.size()) {
+            copy_ = source.noiseFree();
+            source_ = &source;
+        }
+        return copy_;
+    }
+
+private:
+    const Model* source_ = nullptr;
+    Model copy_;
+};
+
 }  // namespace rc2d::physics

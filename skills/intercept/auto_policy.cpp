@@ -40,15 +40,6 @@ void AutoPolicy::reset() {
     if (ref_act_) ref_act_->reset();
 }
 
-const physics::Model& AutoPolicy::noiseFree(const physics::Model& m) {
-    // Rebuilt only when the caller's model changes (the player gets its types once).
-    if (nf_source_ != &m || nf_.types.size() != m.types.size()) {
-        nf_ = m.noiseFree();
-        nf_source_ = &m;
-    }
-    return nf_;
-}
-
 bool AutoPolicy::inLearntDomain(const InterceptContext& ctx) const {
     const auto s = valuefn::encodeInterceptState(ctx.ball.pos, ctx.ball.vel, ctx.self.pos,
                                                  ctx.self.vel, ctx.self.body_rad);
@@ -58,7 +49,7 @@ bool AutoPolicy::inLearntDomain(const InterceptContext& ctx) const {
 }
 
 int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
-    const physics::Model& nf = noiseFree(*ctx.model);
+    const physics::Model& nf = nf_.of(*ctx.model);
     p.reset();
     InterceptContext c = ctx;
     c.model = &nf;
@@ -74,7 +65,7 @@ int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
 double AutoPolicy::expectedCyclesUnderNoise(const physics::BodyCommand& cmd,
                                             const InterceptContext& ctx,
                                             const physics::Model& world) {
-    const physics::Model& nf = noiseFree(*ctx.model);
+    const physics::Model& nf = nf_.of(*ctx.model);
     const SimState s0 = simStateOf(ctx);
     InterceptContext c = ctx;
     c.model = &nf;
@@ -104,7 +95,7 @@ double AutoPolicy::expectedCyclesUnderNoise(const physics::BodyCommand& cmd,
 InterceptDecision AutoPolicy::decideNoisy(const InterceptContext& ctx, const physics::Model& world) {
     // Every candidate plans noise-free (as in the noise-free arbiter); only the scoring sees noise.
     InterceptContext pc = ctx;
-    pc.model = &noiseFree(*ctx.model);
+    pc.model = &nf_.of(*ctx.model);
     pc.world = nullptr;
     InterceptDecision r = (ref_act_ ? *ref_act_ : *base_act_).decide(pc);
     std::optional<InterceptDecision> b;
@@ -141,7 +132,7 @@ InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
     // The base acts on the noise-free model too: the player hands over the server's model,
     // whose noise a planner must not draw from (rc2d eval already passes a noise-free one).
     InterceptContext pc = ctx;
-    pc.model = &noiseFree(*ctx.model);
+    pc.model = &nf_.of(*ctx.model);
     pc.world = nullptr;
     if (!learnt_act_) {
         ++choices_["fallback_missing"];

@@ -80,15 +80,13 @@ public:
 private:
     int rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx);
     InterceptDecision decideNoisy(const InterceptContext& ctx, const physics::Model& world);
-    const physics::Model& noiseFree(const physics::Model& m);
 
     std::unique_ptr<InterceptPolicy> base_act_, base_roll_, learnt_act_, learnt_roll_;
     std::unique_ptr<InterceptPolicy> ref_act_, ref_roll_;  ///< null: the base is the reference
     AutoConfig cfg_;
     std::string learnt_status_;
     std::map<std::string, std::int64_t> choices_;
-    physics::Model nf_;
-    const physics::Model* nf_source_ = nullptr;
+    physics::NoiseFreeCache nf_;  ///< the planning model of the caller's model
 };
 
 /// Builds `auto` from factory options: base=mb|omni (default mb), model=<file> (default

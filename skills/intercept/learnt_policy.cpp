@@ -204,18 +204,10 @@ valuefn::Result<std::unique_ptr<LearntPolicy>> LearntPolicy::fromFile(const std:
     return R(std::make_unique<LearntPolicy>(std::move(v), cfg.value()));
 }
 
-const ph::Model& LearntPolicy::noiseFree(const ph::Model& m) {
-    // The lookahead plans in the noise-free model (the expectation of the noisy one to first
-    // order); rebuild it only when the caller's model changes.
-    if (nf_source_ != &m || nf_.server.player_rand != 0.0 || nf_.types.size() != m.types.size()) {
-        nf_ = m.noiseFree();
-        nf_source_ = &m;
-    }
-    return nf_;
-}
-
 InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
-    const ph::Model& nf = noiseFree(*ctx.model);
+    // The lookahead plans in the noise-free model (the expectation of the noisy one to first
+    // order).
+    const ph::Model& nf = nf_.of(*ctx.model);
     run_cfg_.action_set = ctx.action_set;  // the caller decides classic or modern
     int best = 0;
     const physics::Model& world = worldModelOf(ctx);

@@ -118,14 +118,12 @@ public:
     const valuefn::ValueFunction& value() const { return *v_; }
 
 private:
-    const physics::Model& noiseFree(const physics::Model& m);
 
     std::shared_ptr<const valuefn::ValueFunction> v_;
     LearntActionConfig cfg_;
     LearntActionConfig run_cfg_;  ///< cfg_ with the context's action set (no per-call copy)
     std::vector<LearntAction> scratch_;
-    physics::Model nf_;
-    const physics::Model* nf_source_ = nullptr;
+    physics::NoiseFreeCache nf_;  ///< the planning model of the caller's model
     int noise_samples_ = 0;
     std::uint64_t noise_seed_ = 1;
 };
