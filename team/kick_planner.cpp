@@ -276,6 +276,25 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
     return best;
 }
 
+double KickPlanner::loosePathScore(const TeamView& v, const BallPath& path, int* t_opp_out) const {
+    // Judged from the cycle after the kick or tackle: until then the ball is at our foot, and an
+    // opponent standing within reach of it now would otherwise block every direction alike.
+    const double decay = reach_->ballDecay();
+    const BallPath gone{path.pos + path.vel, path.vel * decay};
+    const auto opp = opponentsReach(v, gone, kHorizon, 0.5);
+    const int t_opp = opp ? *opp + 1 : kHorizon + 10;
+    if (t_opp_out) *t_opp_out = t_opp;
+    const auto mate = teammatesReach(v, gone, std::min(t_opp, kHorizon));
+    const Vec2 end = path.at(std::min(t_opp, 30), decay);
+    double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x;
+    if (mate && *mate + 1 < t_opp) score += 15.0 + 0.2 * end.x;
+    // Never back across our own goal mouth.
+    if (end.x < -40.0 && std::abs(end.y) < 20.0) score -= 30.0;
+    // Out of play: a throw-in in our half is almost as bad as losing it there.
+    if (!insidePitch(end, 0.0)) score -= v.ball.pos.x < 0.0 ? 4.0 : 8.0;
+    return score;
+}
+
 KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
     // A hard kick away from our goal, aimed where a teammate gets the ball before them if there
     // is such a direction (a long pass into a zone), else where they need longest.
@@ -283,22 +302,13 @@ KickPlan KickPlanner::clearance(const TeamView& v, const KickOptions& o) const {
     bool have = false;
     const Vec2 goal{o.goal_x, 0.0};
     const double to_goal = (goal - v.ball.pos).angleRad();
-    const bool own_half = v.ball.pos.x < 0.0;
     for (int k = -8; k <= 8; ++k) {
         const double dir = geom::normalizeRad(to_goal + geom::degToRad(11.25 * k));
         const double s = maxSpeedTowards(v.self, v.ball, dir);
         if (s < 0.3) continue;
-        const BallPath path{v.ball.pos, Vec2::polar(s, dir)};
-        const auto opp = opponentsReach(v, path, kHorizon, 0.5);
-        const int t_opp = opp ? *opp : kHorizon + 10;
-        const auto mate = teammatesReach(v, path, std::min(t_opp, kHorizon));
-        const Vec2 end = path.at(std::min(t_opp, 30), reach_->ballDecay());
-        double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x - 0.2 * std::abs(k);
-        if (mate && *mate < t_opp) score += 15.0 + 0.2 * end.x;
-        // Never back across our own goal mouth.
-        if (end.x < -40.0 && std::abs(end.y) < 20.0) score -= 30.0;
-        // Out of play: a throw-in in our half is almost as bad as losing it there.
-        if (!insidePitch(end, 0.0)) score -= own_half ? 4.0 : 8.0;
+        int t_opp = 0;
+        const double score =
+            loosePathScore(v, BallPath{v.ball.pos, Vec2::polar(s, dir)}, &t_opp) - 0.2 * std::abs(k);
         auto plan = planFor(v, v.ball.pos + Vec2::polar(20.0, dir), s, KickKind::Clear);
         if (!plan) continue;
         plan->score = score;

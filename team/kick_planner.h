@@ -74,6 +74,12 @@ public:
     /// next kick has the full kick rate; nullopt when one kick cannot do it.
     std::optional<physics::Kick> prepareKick(const TeamView& v) const;
 
+    /// How good a loose ball on `path` is for us, the clearance's score: the later the first
+    /// opponent gets it the better, a teammate first far better, forward better; back across
+    /// our goal mouth or out of play worse. `t_opp_out`: that opponent's cycle (horizon + 10
+    /// when none). Self is not counted (the kicker or tackler cannot follow at once).
+    double loosePathScore(const TeamView& v, const BallPath& path, int* t_opp_out = nullptr) const;
+
     /// Earliest cycle any opponent reaches the path (extra radius added), nullopt if none.
     std::optional<int> opponentsReach(const TeamView& v, const BallPath& path, int horizon,
                                       double extra_radius) const;

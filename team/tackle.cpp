@@ -58,14 +58,15 @@ bool tackleRisksFoul(const physics::Model& model, const TeamView& own) {
     return false;
 }
 
-std::optional<TackleChoice> chooseTackle(const physics::Model& model, const TeamView& own,
-                                         double min_probability, bool ball_lost) {
+std::optional<TackleChoice> chooseTackle(const physics::Model& model, const KickPlanner& planner,
+                                         const TeamView& own, double min_probability,
+                                         bool ball_lost) {
     const double p = tackleProbability(model, own.self, own.ball.pos);
     if (p < min_probability || !ball_lost) return std::nullopt;
     if (tackleRisksFoul(model, own)) return std::nullopt;
     const auto& sp = model.server;
     std::optional<TackleChoice> best;
-    double best_score = -1e9;
+    double best_score = 0.0;
     for (int k = -18; k < 18; ++k) {
         const double dir = 10.0 * k;
         Vec2 vel = own.ball.vel + tackleAccel(model, own.self, own.ball.pos, dir);
@@ -73,17 +74,11 @@ std::optional<TackleChoice> chooseTackle(const physics::Model& model, const Team
         const Vec2 next = own.ball.pos + vel;
         // Never into or across the front of our own goal.
         if (next.x < -47.0 && std::abs(next.y) < 12.0 && vel.x < 0.0) continue;
-        bool reached = false;
-        for (const auto& o : own.opponents) {
-            if ((o.pos + o.vel - next).norm() < kickableOf(model, o.type_index) + 0.3) {
-                reached = true;
-                break;
-            }
-        }
-        // Forward and away from the centre of our goal; speed breaks ties.
-        const double away = (next - Vec2{-pitch::kHalfLength, 0.0}).norm();
-        const double score = vel.x + 0.05 * away + 0.2 * vel.norm() - (reached ? 3.0 : 0.0);
-        if (score > best_score) {
+        // The tackled ball is a loose ball that we cannot follow (tackle_cycles): judge it as a
+        // clearance (matches: 327 of 389 tackles moved the ball, 75 kept it, the direction then
+        // being "forward" whoever was there).
+        const double score = planner.loosePathScore(own, BallPath{own.ball.pos, vel});
+        if (!best || score > best_score) {
             best_score = score;
             best = TackleChoice{dir, p, vel};
         }

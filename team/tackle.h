@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "team/kick_planner.h"
 #include "team/team_view.h"
 #include "sim/physics/model.h"
 
@@ -30,9 +31,11 @@ bool tackleRisksFoul(const physics::Model& model, const TeamView& own);
 
 /// Whether to tackle this cycle (own frame): the chance is at least `min_probability`, the
 /// ball is lost otherwise (an opponent can kick it or reaches it clearly first, or it rolls into
-/// our goal), no charge can be called, and some direction sends the ball away from our goal and
-/// out of the opponents' reach next cycle. nullopt when not worth it.
-std::optional<TackleChoice> chooseTackle(const physics::Model& model, const TeamView& own,
-                                         double min_probability, bool ball_lost);
+/// our goal) and no charge can be called. The direction is the one whose loose ball scores best
+/// by KickPlanner::loosePathScore (a teammate gets it first, else they need longest), never into
+/// the front of our goal. nullopt when not worth it.
+std::optional<TackleChoice> chooseTackle(const physics::Model& model, const KickPlanner& planner,
+                                         const TeamView& own, double min_probability,
+                                         bool ball_lost);
 
 }  // namespace rc2d::team
