@@ -18,7 +18,56 @@ const params::PlayerType& selfType(const physics::Model& m, const SelfView& s) {
     return m.types[static_cast<size_t>(s.type_index)];
 }
 
+physics::PlayerState stateOf(const physics::Model& m, const SelfView& self) {
+    physics::PlayerState ps;
+    ps.pos = self.pos;
+    ps.vel = self.vel;
+    ps.body_rad = self.body_rad;
+    ps.pending_body_rad = self.body_rad;
+    ps.stamina = self.stamina;
+    ps.effort = self.effort;
+    ps.type_index = std::clamp(self.type_index, 0, std::max(0, static_cast<int>(m.types.size()) - 1));
+    ps.goalie = self.goalie;
+    return ps;
+}
+
 }  // namespace
+
+bool obliqueDashBeatsTurn(const physics::Model& m, const SelfView& self, Vec2 target,
+                          double power, double dir_deg) {
+    if (std::abs(dir_deg) > 60.0) return false;  // side_dash_rate territory: turning wins
+    const auto& t = selfType(m, self);
+    const double decay = t.player_decay;
+    const double full = params::dashPowerAccel(t, power, self.effort);
+    if (full <= 0.0) return false;
+    physics::PlayerState ps = stateOf(m, self);
+    // Over the cycles the run takes (2 to 8; about 1 m per cycle at full speed): turn now and
+    // then dash straight at the target, or keep dashing off the body axis, re-aimed each cycle.
+    // Short runs favour the dash (no cycle lost), long ones the turn (a straight dash is faster).
+    const int horizon = std::clamp(static_cast<int>(std::ceil((target - self.pos).norm())), 2, 8);
+    Vec2 tp = self.pos + self.vel, tv = self.vel * decay;  // the turn cycle: drift only
+    Vec2 op = self.pos, ov = self.vel;
+    for (int k = 0; k < horizon; ++k) {
+        if (k > 0) {
+            const Vec2 to = target - (tp + tv);
+            const Vec2 a = to.norm() > 1e-9 ? to / to.norm() * std::min(full, to.norm()) : Vec2{};
+            tp = tp + tv + a;
+            tv = (tv + a) * decay;
+        }
+        const Vec2 to = target - (op + ov);
+        if (to.norm() > 1e-9) {
+            const double rel = geom::radToDeg(geom::normalizeRad(to.angleRad() - self.body_rad));
+            Vec2 a = physics::dashAccel(m, ps, power, std::clamp(rel, -60.0, 60.0));
+            if (a.norm() > to.norm()) a = a / a.norm() * to.norm();
+            op = op + ov + a;
+            ov = (ov + a) * decay;
+        } else {
+            op = op + ov;
+            ov = ov * decay;
+        }
+    }
+    return (target - op).norm() < (target - tp).norm();
+}
 
 physics::Turn turnTowards(const physics::Model& m, const SelfView& self, double dir_rad) {
     const auto& t = selfType(m, self);
@@ -39,9 +88,14 @@ physics::BodyCommand goTo(const physics::Model& m, const SelfView& self, Vec2 ta
     if ((target - self.pos).norm() <= tolerance) return physics::NoCommand{};
     const double diff = geom::normalizeRad(to.angleRad() - self.body_rad);
     const double allowed = std::max(geom::degToRad(12.0), std::atan2(tolerance, dist));
-    if (std::abs(diff) > allowed) return turnTowards(m, self, to.angleRad());
-    // Do not overshoot a near target: one dash moves at most power * dpr * effort.
     const double accel_full = params::dashPowerAccel(t, m.server.max_dash_power, self.effort);
+    if (std::abs(diff) > allowed) {
+        if (obliqueDashBeatsTurn(m, self, target, power, geom::radToDeg(diff))) {
+            return physics::Dash{std::clamp(power, 0.0, m.server.max_dash_power), geom::radToDeg(diff)};
+        }
+        return turnTowards(m, self, to.angleRad());
+    }
+    // Do not overshoot a near target: one dash moves at most power * dpr * effort.
     double p = power;
     if (accel_full > 0.0 && dist < accel_full) p = std::max(20.0, power * dist / accel_full);
     return physics::Dash{std::clamp(p, 0.0, m.server.max_dash_power), 0.0};
@@ -82,15 +136,7 @@ double dashPowerFor(const physics::Model& m, const SelfView& self, Effort effort
 physics::BodyCommand omniDashTo(const physics::Model& m, const SelfView& self, Vec2 target,
                                 double tolerance, double max_power) {
     if ((target - self.pos).norm() <= tolerance) return physics::NoCommand{};
-    physics::PlayerState ps;
-    ps.pos = self.pos;
-    ps.vel = self.vel;
-    ps.body_rad = self.body_rad;
-    ps.pending_body_rad = self.body_rad;
-    ps.stamina = self.stamina;
-    ps.effort = self.effort;
-    ps.type_index = std::clamp(self.type_index, 0, std::max(0, static_cast<int>(m.types.size()) - 1));
-    ps.goalie = self.goalie;
+    const physics::PlayerState ps = stateOf(m, self);
     const Vec2 want = target - (self.pos + self.vel);  // what the dash must add
     double best_res = want.norm();
     physics::BodyCommand best = physics::NoCommand{};

@@ -11,11 +11,21 @@ namespace rc2d::team {
 /// scaled up for the current speed (Player::turn divides by 1 + inertia_moment * speed).
 physics::Turn turnTowards(const physics::Model& m, const SelfView& self, double dir_rad);
 
-/// Turn-then-dash towards target: turns when the body is off by more than the angle the
-/// target subtends at `tolerance` (at least 12 deg), else dashes at `power`. NoCommand when
+/// Turn-then-dash towards target: when the body is off by more than the angle the target
+/// subtends at `tolerance` (at least 12 deg) it turns, unless a dash off the body axis gets
+/// nearer within two cycles (obliqueDashBeatsTurn); else dashes at `power`. NoCommand when
 /// already within tolerance (m).
 physics::BodyCommand goTo(const physics::Model& m, const SelfView& self, Vec2 target,
                           double tolerance, double power);
+
+/// Whether dashing off the body axis (at most 60 deg; the dash direction rate makes it slower),
+/// re-aimed at the target every cycle, leaves self nearer to it after the run's cycles (2-8)
+/// than turning now and then dashing straight. `dir_deg` is the target's angle to the body. A
+/// moving target (a dribbler's run) shifts a little every cycle; with turn-then-dash alone,
+/// defenders spent half their cycles turning (series match, cycles 1138-1153: eight turns in
+/// sixteen cycles).
+bool obliqueDashBeatsTurn(const physics::Model& m, const SelfView& self, Vec2 target,
+                          double power, double dir_deg);
 
 /// A dash power that keeps stamina out of the effort/recovery loss zone (model §3.5):
 /// `wanted` while stamina is high, at most the type's stamina_inc_max when it is low.
