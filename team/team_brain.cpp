@@ -427,7 +427,7 @@ std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
     // shot is near.
     const bool danger = v.ball.pos.x < -30.0 && std::abs(v.ball.pos.y) < 22.0;
     const double min_p = into_goal ? 0.3 : (danger ? 0.5 : 0.75);
-    if (auto t = chooseTackle(c.model, v, min_p, lost)) {
+    if (auto t = chooseTackle(c.model, c.planner, v, min_p, lost)) {
         c.memory.last_touch_ours = true;
         return TeamAction{physics::Tackle{t->dir_deg, false}, "tackle"};
     }
@@ -457,42 +457,51 @@ TeamAction playOnField(const Cycle& c) {
     const int mate_t = r.best_mate.value_or(99);
     const int opp_t = r.best_opp.value_or(99);
     // Chase (helios-base's rule): very close, or the team's fastest and not hopelessly late;
-    // but a ball an opponent already controls is not a loose ball: that is pressing.
-    const bool they_control = opp_t == 0;
+    // but a ball an opponent controls is not a loose ball: that is pressing. A dribbler's ball
+    // pushed a metre or two ahead is still his (matches: defenders switched between chasing
+    // that ball and blocking, and turned every other cycle).
+    const bool they_control = opp_t == 0 || (opp_t <= 2 && opp_t < self_t);
     if (!they_control) {
         if (self_t <= 2 && mate_t > 0) return intercept(c);
         if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
     }
 
     const bool their_ball = opp_t < std::min(self_t, mate_t) || they_control;
+    bool dribbler_taken = false;  // one of us meets the dribbler's run: the others do not press him
     if (they_control && v.ball.pos.x < 15.0) {
         // A dribbler: whoever of us meets his run towards our goal first gets in front of him
         // (matches: a defender that ran at the ball ended up beside the dribbler for 30
         // cycles, 1.5-2.5 m off, until the shot).
-        if (auto mine = meetDribbler(c.reach, moverOf(v.self), v.ball.pos, kDribbleSpeed, 1.0,
-                                     kDribbleHorizon)) {
-            bool first = true;
-            for (const auto& tm : v.teammates) {
-                if (tm.goalie || tm.unum == 0 || tm.age > 10) continue;
-                const auto theirs = meetDribbler(c.reach, moverOf(c.reach, tm, false), v.ball.pos,
-                                                 kDribbleSpeed, 1.0, kDribbleHorizon);
-                if (theirs && (theirs->t < mine->t || (theirs->t == mine->t && tm.unum < v.self.unum))) {
-                    first = false;
-                    break;
-                }
+        const auto mine = meetDribbler(c.reach, moverOf(v.self), v.ball.pos, kDribbleSpeed, 1.0,
+                                       kDribbleHorizon);
+        // Who blocks stays the same while he is not clearly beaten (2 cycles): a blocker
+        // handing over on a one-cycle difference leaves both running to and fro.
+        const int keep = c.memory.last_block_time == v.time - 1 ? 2 : 0;
+        bool first = mine.has_value();
+        for (const auto& tm : v.teammates) {
+            if (tm.goalie || tm.unum == 0 || tm.age > 10) continue;
+            const auto theirs = meetDribbler(c.reach, moverOf(c.reach, tm, false), v.ball.pos,
+                                             kDribbleSpeed, 1.0, kDribbleHorizon);
+            if (!theirs) continue;
+            dribbler_taken = true;
+            if (mine && (theirs->t + keep < mine->t ||
+                         (theirs->t + keep == mine->t && tm.unum < v.self.unum))) {
+                first = false;
             }
-            if (first) {
-                // On the spot, the body faces the ball: the tackle area lies in front of it, and
-                // a defender side-stepping with his body elsewhere stayed 1.3-2.5 m off the
-                // dribbler without a tackle chance (series match 1, cycles 1768-1786).
-                const Vec2 to_ball = v.ball.pos - v.self.pos;
-                const double off = std::abs(geom::normalizeRad(to_ball.angleRad() - v.self.body_rad));
-                if (to_ball.norm() < 4.0 && (mine->point - v.self.pos).norm() < 1.5 &&
-                    off > geom::degToRad(25.0)) {
-                    return {turnTowards(c.model, v.self, to_ball.angleRad()), "block_face"};
-                }
-                return moveToward(c, mine->point, 0.3, Effort::Sprint, "block");
+        }
+        if (first) {
+            dribbler_taken = true;
+            c.memory.last_block_time = v.time;
+            // On the spot, the body faces the ball: the tackle area lies in front of it, and
+            // a defender side-stepping with his body elsewhere stayed 1.3-2.5 m off the
+            // dribbler without a tackle chance (series match 1, cycles 1768-1786).
+            const Vec2 to_ball = v.ball.pos - v.self.pos;
+            const double off = std::abs(geom::normalizeRad(to_ball.angleRad() - v.self.body_rad));
+            if (to_ball.norm() < 4.0 && (mine->point - v.self.pos).norm() < 1.5 &&
+                off > geom::degToRad(25.0)) {
+                return {turnTowards(c.model, v.self, to_ball.angleRad()), "block_face"};
             }
+            return moveToward(c, mine->point, 0.3, Effort::Sprint, "block");
         }
     }
     if (their_ball) {
@@ -500,7 +509,7 @@ TeamAction playOnField(const Cycle& c) {
         // goal blocks the way; once close, straight at the ball, where the tackle comes from.
         const Vec2 at = BallPath{v.ball.pos, v.ball.vel}.at(std::min(opp_t, 20), c.reach.ballDecay());
         const Vec2 block = blockPoint(at, 1.2);
-        if (firstTo(c, block)) {
+        if (!dribbler_taken && firstTo(c, block)) {
             // Stay goal-side and let the dribbler come into the tackle area: running at the
             // ball is what a dribbler goes around (matches: the shooters had passed all four
             // defenders).

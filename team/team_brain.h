@@ -36,6 +36,7 @@ struct BrainMemory {
     int prev_time = -1;
     Situation situation = Situation::Defence;  ///< last cycle's (kept unless clearly changed)
     int last_kick_time = -1000;    ///< our last kick that sent the ball away (pass, shot, clear)
+    int last_block_time = -1000;   ///< the last cycle we blocked a dribbler (kept unless clearly beaten)
     // Stamina capacity bookkeeping (the server refills it at each half's kick-off).
     int half = -1;                 ///< index of the half the estimate is for
     double capacity_used = 0.0;    ///< stamina recovered so far this half, i.e. capacity spent

@@ -8,6 +8,8 @@
 
 #include "team/defense.h"
 #include "team/goalie_geometry.h"
+#include "team/kick_planner.h"
+#include "team/reach_model.h"
 #include "team/movement.h"
 #include "team/tackle.h"
 #include "team/team_brain.h"
@@ -75,13 +77,45 @@ TEST(TeamBrain, TacklesTheDribblerWhenTheBallIsInReach) {
     ASSERT_TRUE(is<physics::Tackle>(a)) << a.intent;
     EXPECT_EQ(a.intent, "tackle");
     // The ball goes away from our goal.
-    const auto t = chooseTackle(m, v, 0.8, true);
+    const ReachModel reach(m);
+    const KickPlanner planner(reach);
+    const auto t = chooseTackle(m, planner, v, 0.8, true);
     ASSERT_TRUE(t);
     EXPECT_GT(t->ball_vel.x, 0.0);
     // Not when the ball would be ours anyway (nobody else near it).
     auto brain2 = makeBrain(m);
     v.opponents[0].pos = {-20.0, 10.0};
     EXPECT_FALSE(is<physics::Tackle>(brain2.decide(v)));
+}
+
+TEST(Tackle, SendsTheBallWhereATeammateGetsItFirstNotJustForward) {
+    const auto m = defaultModel();
+    const ReachModel reach(m);
+    const KickPlanner planner(reach);
+    // The dribbler comes at our centre back; straight ahead waits another opponent, a teammate
+    // stands 8 m to the side. A forward tackle (2.7 m/cycle) rolls to the second opponent; half
+    // power sideways reaches the teammate first (by hand: ball 1.35, 2.62, 3.81, 4.93 m up the
+    // side; the teammate, 1 m reach, meets it in cycle 4; the dribbler must turn first).
+    auto v = playOnView(m, 3, {-35.0, 0.0}, {-33.8, 0.0});
+    v.self.body_rad = 0.0;
+    auto o = player(9, {-33.2, 0.0});
+    o.body_rad = geom::kPi;
+    v.opponents.push_back(o);
+    auto ahead = player(10, {-25.0, 0.0});
+    ahead.body_rad = geom::kPi;
+    v.opponents.push_back(ahead);
+    auto mate = player(4, {-33.8, 8.0});
+    mate.body_rad = -geom::kPi / 2;
+    v.teammates.push_back(mate);
+    const auto t = chooseTackle(m, planner, v, 0.8, true);
+    ASSERT_TRUE(t);
+    EXPECT_GT(t->ball_vel.y, 0.5) << "dir " << t->dir_deg;
+    // From the cycle after the tackle (the dribbler touches the ball now, whatever we do).
+    const BallPath path{v.ball.pos + t->ball_vel, t->ball_vel * m.server.ball_decay};
+    const auto mine = planner.teammatesReach(v, path, 30);
+    const auto theirs = planner.opponentsReach(v, path, 30, 0.5);
+    ASSERT_TRUE(mine);
+    EXPECT_TRUE(!theirs || *mine < *theirs);
 }
 
 TEST(TeamBrain, TheFirstToMeetTheDribblersRunBlocksIt) {
@@ -101,6 +135,47 @@ TEST(TeamBrain, TheFirstToMeetTheDribblersRunBlocksIt) {
     auto brain2 = makeBrain(m);
     v.teammates.push_back(player(4, block));
     EXPECT_NE(brain2.decide(v).intent, "block");
+}
+
+TEST(TeamBrain, TheBlockerKeepsTheDribblerUnlessClearlyBeatenAndNobodyElsePresses) {
+    const auto m = defaultModel();
+    // Self (6) and teammate 4 stand on the same spot: equal times, the lower number blocks.
+    auto v = playOnView(m, 6, {-27.0, 3.0}, {-20.0, 5.0});
+    v.self.body_rad = 0.0;
+    v.opponents.push_back(player(10, {-19.6, 5.0}));
+    auto with_mate = v;
+    with_mate.teammates.push_back(player(4, {-27.0, 3.0}));
+    auto fresh = makeBrain(m);
+    const auto a = fresh.decide(with_mate);
+    EXPECT_NE(a.intent, "block");
+    EXPECT_NE(a.intent, "press");  // the dribbler is taken: no second man running at him
+    // Having blocked last cycle, self keeps the job on a tie (the handover needs 2 cycles).
+    auto blocker = makeBrain(m);
+    v.time = 99;
+    ASSERT_EQ(blocker.decide(v).intent, "block");
+    EXPECT_EQ(blocker.decide(with_mate).intent, "block");
+}
+
+TEST(Movement, AShortRunOffTheBodyAxisDashesObliquelyALongOneTurnsFirst) {
+    const auto m = defaultModel();
+    SelfView self;
+    self.pos = {0.0, 0.0};
+    self.body_rad = 0.0;
+    // 3 m at 30 deg, standing (type 0: 0.6 m/cycle^2, decay 0.4; dash rate at 30 deg 0.8).
+    // Over 3 cycles, turn + 2 dashes: 0 + 0.6 + 0.84 = 1.44 m; 3 oblique dashes: 0.48 + 0.672 +
+    // 0.749 = 1.90 m. The oblique dash wins.
+    const Vec2 near = Vec2::polar(3.0, geom::degToRad(30.0));
+    EXPECT_TRUE(obliqueDashBeatsTurn(m, self, near, 100.0, 30.0));
+    const auto cmd = goTo(m, self, near, 0.3, 100.0);
+    ASSERT_TRUE(std::holds_alternative<physics::Dash>(cmd));
+    EXPECT_NEAR(std::get<physics::Dash>(cmd).dir_deg, 30.0, 1e-9);
+    // 20 m at 45 deg (rate 0.7): over 8 cycles the turn and 7 straight dashes cover about
+    // 6.3 m, 8 oblique dashes about 5.2 m. Turn first.
+    const Vec2 far = Vec2::polar(20.0, geom::degToRad(45.0));
+    EXPECT_FALSE(obliqueDashBeatsTurn(m, self, far, 100.0, 45.0));
+    EXPECT_TRUE(std::holds_alternative<physics::Turn>(goTo(m, self, far, 0.3, 100.0)));
+    // Never beyond 60 deg, where the side dash rate makes it slow.
+    EXPECT_FALSE(obliqueDashBeatsTurn(m, self, Vec2::polar(2.0, geom::degToRad(70.0)), 100.0, 70.0));
 }
 
 TEST(TeamBrain, TheBlockerOnTheSpotFacesTheBall) {
