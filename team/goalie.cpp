@@ -67,6 +67,15 @@ TeamAction goalieDecision(const Cycle& c) {
     const bool ours = ourRestart(c);
 
     if (ours && m == PlayMode::GoalKick) {
+        // After our kick the mode lasts until the ball leaves the penalty area: back to the
+        // goal, not after the ball (matches: the goalie ran after its own goal kick).
+        const bool kicked = c.memory.setplay_kick_time >= c.memory.mode_start_time &&
+                            v.ball.vel.norm() > 0.3;
+        if (!c.kickable && kicked) {
+            return goalieMove(c, goalieGuardPoint(v.ball.pos, goalHalfWidth(c)), 0.5,
+                              dashPowerFor(c.model, v.self, Effort::Normal), false,
+                              "goalie_guard");
+        }
         if (!c.kickable) {
             const double tol = c.reach.reachRadius(moverOf(v.self)) * 0.6;
             auto cmd = goTo(c.model, v.self, v.ball.pos, tol, 100.0);

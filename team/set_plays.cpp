@@ -104,6 +104,12 @@ TeamAction setPlayDecision(const Cycle& c) {
                 goalie_holds = m == PlayMode::FreeKick;
             }
         }
+        // Our goal kick is in play only once the ball has left the penalty area: the ball the
+        // goalie kicked is the receiver's to take, whatever the mode says (matches: a goal-kick
+        // pass rolled past its receiver, who kept his set-play slot, to helios-base's forward).
+        if (goalie_kick && !v.self.goalie && v.ball.vel.norm() > 0.3 && c.race.self_is_fastest_mate) {
+            return intercept(c);
+        }
         if (!goalie_kick && !goalie_holds && takerUnum(c) == v.self.unum) {
             return takeKick(c, c.options.setplay_wait_cycles);
         }

@@ -267,6 +267,38 @@ TEST(TeamBrain, GoalieHoldsThenKicksAfterACatch) {
     EXPECT_LE(kicked_at, TeamOptions{}.goalie_hold_cycles + 1);
 }
 
+TEST(TeamBrain, AfterOurGoalKickTheReceiverTakesTheBallAndTheGoalieGoesBack) {
+    const auto m = defaultModel();
+    // The goalie has kicked (the mode stays goal_kick until the ball leaves the area): the ball
+    // rolls at 2 m/cycle from (-45, 8) towards (-32, 0), our number 6 beside its path.
+    const Vec2 ball{-45.0, 8.0};
+    const Vec2 vel = (Vec2{-32.0, 0.0} - ball) / (Vec2{-32.0, 0.0} - ball).norm() * 2.0;
+    auto v = playOnView(m, 6, {-37.0, 5.0}, ball, vel);
+    v.mode = {PlayMode::GoalKick, Side::Left};
+    v.teammates.push_back(player(1, {-47.4, 9.3}, true));
+    v.opponents.push_back(player(11, {-25.0, 0.0}));
+    auto brain = makeBrain(m);  // no intercept policy: the cheap model's chase
+    EXPECT_EQ(brain.decide(v).intent, "chase");
+    // Before the kick (ball still): he keeps his set-play slot.
+    auto still = v;
+    still.ball.vel = {};
+    EXPECT_EQ(makeBrain(m).decide(still).intent, "setplay_support");
+    // The goalie, its kick made, guards the goal instead of running after the ball.
+    auto gv = playOnView(m, 1, {-47.4, 9.3}, {-46.98, 9.15});
+    gv.mode = {PlayMode::GoalKick, Side::Left};
+    gv.teammates.push_back(player(6, {-37.0, 5.0}));
+    auto goalie = makeBrain(m);
+    TeamAction a;
+    for (int i = 0; i < 40 && !is<physics::Kick>(a); ++i) {
+        a = goalie.decide(gv);
+        ++gv.time;
+    }
+    ASSERT_TRUE(is<physics::Kick>(a));
+    gv.ball.pos = ball;
+    gv.ball.vel = vel;
+    EXPECT_EQ(goalie.decide(gv).intent, "goalie_guard");
+}
+
 TEST(TeamBrain, RightSideDecisionsMirrorTheLeftSide) {
     const auto m = defaultModel();
     auto left = makeBrain(m);
