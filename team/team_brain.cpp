@@ -457,10 +457,8 @@ TeamAction playOnField(const Cycle& c) {
     const int mate_t = r.best_mate.value_or(99);
     const int opp_t = r.best_opp.value_or(99);
     // Chase (helios-base's rule): very close, or the team's fastest and not hopelessly late;
-    // but a ball an opponent controls is not a loose ball: that is pressing. A dribbler's ball
-    // pushed a metre or two ahead is still his (matches: defenders switched between chasing
-    // that ball and blocking, and turned every other cycle).
-    const bool they_control = opp_t == 0 || (opp_t <= 2 && opp_t < self_t);
+    // but a ball an opponent already controls is not a loose ball: that is pressing.
+    const bool they_control = opp_t == 0;
     if (!they_control) {
         if (self_t <= 2 && mate_t > 0) return intercept(c);
         if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
