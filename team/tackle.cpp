@@ -60,10 +60,10 @@ bool tackleRisksFoul(const physics::Model& model, const TeamView& own) {
 
 std::optional<TackleChoice> chooseTackle(const physics::Model& model, const KickPlanner& planner,
                                          const TeamView& own, double min_probability,
-                                         bool ball_lost) {
+                                         bool ball_lost, bool accept_foul_risk) {
     const double p = tackleProbability(model, own.self, own.ball.pos);
     if (p < min_probability || !ball_lost) return std::nullopt;
-    if (tackleRisksFoul(model, own)) return std::nullopt;
+    if (!accept_foul_risk && tackleRisksFoul(model, own)) return std::nullopt;
     const auto& sp = model.server;
     std::optional<TackleChoice> best;
     double best_score = 0.0;

@@ -31,11 +31,13 @@ bool tackleRisksFoul(const physics::Model& model, const TeamView& own);
 
 /// Whether to tackle this cycle (own frame): the chance is at least `min_probability`, the
 /// ball is lost otherwise (an opponent can kick it or reaches it clearly first, or it rolls into
-/// our goal) and no charge can be called. The direction is the one whose loose ball scores best
-/// by KickPlanner::loosePathScore (a teammate gets it first, else they need longest), never into
+/// our goal) and no charge can be called, unless `accept_foul_risk` (near our goal a charge,
+/// called only if the dribbler dashed and then with foul_detect_probability, costs a free kick;
+/// the dribbler left alone shoots). The direction is the one whose loose ball scores best by
+/// KickPlanner::loosePathScore (a teammate gets it first, else they need longest), never into
 /// the front of our goal. nullopt when not worth it.
 std::optional<TackleChoice> chooseTackle(const physics::Model& model, const KickPlanner& planner,
                                          const TeamView& own, double min_probability,
-                                         bool ball_lost);
+                                         bool ball_lost, bool accept_foul_risk = false);
 
 }  // namespace rc2d::team

@@ -11,6 +11,7 @@
 #include "team/goalie_geometry.h"
 #include "team/movement.h"
 #include "team/tackle.h"
+#include "sim/pitch/dimensions.h"
 
 namespace rc2d::team {
 namespace {
@@ -424,10 +425,16 @@ std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
                                           c.model.server.goal_width / 2.0, 1.0, 30).has_value();
     const bool lost = opp_t <= 1 || opp_t < self_t || into_goal;
     // A failed tackle freezes us for tackle_cycles: demand a good chance, less of one when a
-    // shot is near.
+    // shot is near. The charge rule holds us back only in our penalty area, where the free kick
+    // (FoulRef::callFoul: at the tackler's place) is nearly a shot: elsewhere a charge, called
+    // only if the dribbler dashed and then with foul_detect_probability, gives them a free kick
+    // with a ball they had anyway (in a match the rule stopped 57 of 77 tackles we had the
+    // chance for on a dribbler).
     const bool danger = v.ball.pos.x < -30.0 && std::abs(v.ball.pos.y) < 22.0;
     const double min_p = into_goal ? 0.3 : (danger ? 0.5 : 0.75);
-    if (auto t = chooseTackle(c.model, c.planner, v, min_p, lost)) {
+    const bool in_area = v.self.pos.x < -pitch::kHalfLength + pitch::kPenaltyAreaLength &&
+                         std::abs(v.self.pos.y) < pitch::kPenaltyAreaWidth / 2.0;
+    if (auto t = chooseTackle(c.model, c.planner, v, min_p, lost, !in_area || into_goal)) {
         c.memory.last_touch_ours = true;
         return TeamAction{physics::Tackle{t->dir_deg, false}, "tackle"};
     }

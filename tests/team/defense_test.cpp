@@ -64,6 +64,23 @@ TEST(Tackle, ChargingFromBehindIsAFoulRisk) {
     EXPECT_FALSE(tackleRisksFoul(m, v));
 }
 
+TEST(TeamBrain, RisksTheChargeOutsideOurAreaNotInsideIt) {
+    const auto m = defaultModel();
+    // Behind a dribbler running away from us, the ball beyond him (a charge if he dashes): in
+    // midfield the free kick it may cost is theirs anyway, in our area it is nearly a shot.
+    auto at = [&](Vec2 self) {
+        auto v = playOnView(m, 4, self, self + Vec2{1.4, 0.0});  // p = 1 - 0.7^6 = 0.88
+        v.self.body_rad = 0.0;
+        auto o = player(9, self + Vec2{0.8, 0.0});
+        o.body_rad = 0.0;
+        v.opponents.push_back(o);
+        EXPECT_TRUE(tackleRisksFoul(m, v));
+        return makeBrain(m).decide(v);
+    };
+    EXPECT_EQ(at({-10.0, 5.0}).intent, "tackle");
+    EXPECT_NE(at({-45.0, 5.0}).intent, "tackle");
+}
+
 TEST(TeamBrain, TacklesTheDribblerWhenTheBallIsInReach) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
