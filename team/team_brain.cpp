@@ -469,6 +469,10 @@ TeamAction playOnField(const Cycle& c) {
     if (!they_control) {
         if (self_t <= 2 && mate_t > 0) return intercept(c);
         if (r.self_is_fastest_mate && self_t < opp_t + 3) return intercept(c);
+    } else if (self_t <= 2 && r.self_is_fastest_mate) {
+        // At the dribbler's feet: go for the ball (the contact is where the tackle comes from;
+        // helios-base chases within 3 cycles whoever has the ball).
+        return intercept(c);
     }
 
     const bool their_ball = opp_t < std::min(self_t, mate_t) || they_control;
