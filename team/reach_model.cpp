@@ -105,14 +105,14 @@ int ReachModel::cyclesToPoint(const Mover& m, Vec2 target, double tolerance) con
 }
 
 std::optional<int> ReachModel::cyclesToBall(const Mover& m, const BallPath& ball,
-                                            int horizon) const {
+                                            int horizon, int first) const {
     const int ti = typeIndex(m.type_index);
     const double r = reachRadius(m);
     horizon = std::min(horizon, kMaxCycles);
     for (int t = 0; t <= horizon; ++t) {
         const Vec2 b = ball.at(t, ball_decay_);
         if (outOfPitch(b)) return std::nullopt;
-        if (canReach(*this, m, ti, decay_[ti], types_[ti], b, r, t)) return t;
+        if (t >= first && canReach(*this, m, ti, decay_[ti], types_[ti], b, r, t)) return t;
     }
     return std::nullopt;
 }

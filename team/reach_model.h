@@ -44,9 +44,10 @@ public:
     /// Cycles until the mover is within `tolerance` (m) of target; kMaxCycles + 1 if not
     /// within the horizon.
     int cyclesToPoint(const Mover& m, Vec2 target, double tolerance) const;
-    /// First cycle t in [0, horizon] at which the mover can be at the predicted ball; nullopt
-    /// when never within the horizon or the ball leaves the pitch first.
-    std::optional<int> cyclesToBall(const Mover& m, const BallPath& ball, int horizon) const;
+    /// First cycle t in [first, horizon] at which the mover can be at the predicted ball;
+    /// nullopt when never within the horizon or the ball leaves the pitch first.
+    std::optional<int> cyclesToBall(const Mover& m, const BallPath& ball, int horizon,
+                                    int first = 0) const;
     /// The mover's reach radius (its reach_radius, else the type's kickable area).
     double reachRadius(const Mover& m) const;
 

@@ -44,6 +44,33 @@ int takerUnum(const Cycle& c) {
     return best_unum;
 }
 
+bool inOwnPenaltyArea(Vec2 p) {
+    return p.x < -pitch::kHalfLength + pitch::kPenaltyAreaLength &&
+           std::abs(p.y) < pitch::kPenaltyAreaWidth / 2.0;
+}
+
+// Where self takes our goal kick: the first point of the ball's path beyond the penalty area
+// that self reaches no later than the ball, if no other field player of ours is there sooner.
+std::optional<Vec2> goalKickReception(const Cycle& c) {
+    const auto& v = c.v;
+    const BallPath path{v.ball.pos, v.ball.vel};
+    const double decay = c.reach.ballDecay();
+    int out = -1;
+    for (int t = 0; t <= 30 && out < 0; ++t) {
+        if (!inOwnPenaltyArea(path.at(t, decay))) out = t;
+    }
+    if (out < 0) return std::nullopt;
+    constexpr int kHorizon = 50;
+    const auto mine = c.reach.cyclesToBall(moverOf(v.self), path, kHorizon, out);
+    if (!mine) return std::nullopt;
+    for (const auto& tm : v.teammates) {
+        if (tm.goalie || tm.unum == 0 || tm.age > 10) continue;
+        const auto t = c.reach.cyclesToBall(moverOf(c.reach, tm, false), path, kHorizon, out);
+        if (t && (*t < *mine || (*t == *mine && tm.unum < v.self.unum))) return std::nullopt;
+    }
+    return path.at(*mine, decay);
+}
+
 TeamAction goToBall(const Cycle& c, std::string_view intent) {
     const double tol = c.reach.reachRadius(moverOf(c.v.self)) * 0.6;
     const double power = staminaAwarePower(c.model, c.v.self, 100.0);
@@ -105,10 +132,12 @@ TeamAction setPlayDecision(const Cycle& c) {
             }
         }
         // Our goal kick is in play only once the ball has left the penalty area: the ball the
-        // goalie kicked is the receiver's to take, whatever the mode says (matches: a goal-kick
-        // pass rolled past its receiver, who kept his set-play slot, to helios-base's forward).
-        if (goalie_kick && !v.self.goalie && v.ball.vel.norm() > 0.3 && c.race.self_is_fastest_mate) {
-            return intercept(c);
+        // goalie kicked is for whoever of us reaches it first out there, whatever the mode says
+        // (matches: a goal-kick pass rolled past its receiver, who kept his set-play slot, to
+        // helios-base's forward; then the nearest man ran to it inside the area, where he may
+        // not touch it, and the receiver beyond stayed put).
+        if (goalie_kick && !v.self.goalie && v.ball.vel.norm() > 0.3) {
+            if (auto meet = goalKickReception(c)) return moveToward(c, *meet, 0.5, Effort::Sprint, "receive");
         }
         if (!goalie_kick && !goalie_holds && takerUnum(c) == v.self.unum) {
             return takeKick(c, c.options.setplay_wait_cycles);

@@ -277,8 +277,21 @@ TEST(TeamBrain, AfterOurGoalKickTheReceiverTakesTheBallAndTheGoalieGoesBack) {
     v.mode = {PlayMode::GoalKick, Side::Left};
     v.teammates.push_back(player(1, {-47.4, 9.3}, true));
     v.opponents.push_back(player(11, {-25.0, 0.0}));
-    auto brain = makeBrain(m);  // no intercept policy: the cheap model's chase
-    EXPECT_EQ(brain.decide(v).intent, "chase");
+    auto brain = makeBrain(m);
+    EXPECT_EQ(brain.decide(v).intent, "receive");
+    // A teammate on the path inside the area may not touch it there: the man beyond takes it.
+    {
+        const Vec2 inside = ball + vel / vel.norm() * 3.0;  // (-42.5, 6.5): in the area
+        const Vec2 beyond = ball + vel / vel.norm() * 13.0;  // x > -36: outside
+        auto outside_view = playOnView(m, 6, beyond + Vec2{0.0, 1.0}, ball, vel);
+        outside_view.mode = v.mode;
+        outside_view.teammates = {player(1, {-47.4, 9.3}, true), player(3, inside)};
+        EXPECT_EQ(makeBrain(m).decide(outside_view).intent, "receive");
+        auto inside_view = playOnView(m, 3, inside, ball, vel);
+        inside_view.mode = v.mode;
+        inside_view.teammates = {player(1, {-47.4, 9.3}, true), player(6, beyond + Vec2{0.0, 1.0})};
+        EXPECT_NE(makeBrain(m).decide(inside_view).intent, "receive");
+    }
     // Before the kick (ball still): he keeps his set-play slot.
     auto still = v;
     still.ball.vel = {};
