@@ -80,7 +80,10 @@ std::optional<TackleChoice> chooseTackle(const physics::Model& model, const Kick
         const double score = planner.loosePathScore(own, BallPath{own.ball.pos, vel});
         if (!best || score > best_score) {
             best_score = score;
-            best = TackleChoice{dir, p, vel};
+            // Without the planner's safety radius: can someone of them simply put his foot on it?
+            const BallPath gone{own.ball.pos + vel, vel * sp.ball_decay};
+            const auto next = planner.opponentsReach(own, gone, 0, 0.0);
+            best = TackleChoice{dir, p, vel, next.has_value()};
         }
     }
     return best;

@@ -14,6 +14,7 @@ struct TackleChoice {
     double dir_deg = 0.0;      ///< (tackle dir_deg), relative to the body
     double probability = 0.0;  ///< chance that the server accepts it (1 - fail probability)
     Vec2 ball_vel;             ///< m/cycle, the ball's velocity right after it (noise-free)
+    bool theirs_next = false;  ///< an opponent has the tackled ball within reach the cycle after
 };
 
 /// Player::tackle's success chance for a ball at `ball` (m): 1 - ((|x|/tackle_dist)^e +

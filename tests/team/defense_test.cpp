@@ -81,6 +81,29 @@ TEST(TeamBrain, RisksTheChargeOutsideOurAreaNotInsideIt) {
     EXPECT_NE(at({-45.0, 5.0}).intent, "tackle");
 }
 
+TEST(TeamBrain, NoTackleThatLandsTheBallAtAnOpponentsFeet) {
+    const auto m = defaultModel();
+    const ReachModel reach(m);
+    const KickPlanner planner(reach);
+    // The dribbler 0.8 m beyond the ball, coming at us: a forward tackle pushes it away.
+    auto v = playOnView(m, 4, {-10.0, 5.0}, {-8.6, 5.0});
+    v.self.body_rad = 0.0;
+    auto o = player(9, {-7.8, 5.0});
+    o.body_rad = geom::kPi;
+    v.opponents.push_back(o);
+    EXPECT_EQ(makeBrain(m).decide(v).intent, "tackle");
+    // An opponent on the landing spot of every tackle direction: whatever we do, the ball is
+    // at someone's feet the next cycle, and we would stand frozen for tackle_cycles.
+    for (int k = -18; k < 18; ++k) {
+        const Vec2 land = v.ball.pos + tackleAccel(m, v.self, v.ball.pos, 10.0 * k);
+        v.opponents.push_back(player(2 + (k + 18) % 9, land));
+    }
+    const auto t = chooseTackle(m, planner, v, 0.5, true, true);
+    ASSERT_TRUE(t);
+    EXPECT_TRUE(t->theirs_next);
+    EXPECT_NE(makeBrain(m).decide(v).intent, "tackle");
+}
+
 TEST(TeamBrain, TacklesTheDribblerWhenTheBallIsInReach) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
