@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "team/kick_planner.h"
 
+#include "team/goalie_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -288,8 +290,12 @@ double KickPlanner::loosePathScore(const TeamView& v, const BallPath& path, int*
     const Vec2 end = path.at(std::min(t_opp, 30), decay);
     double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x;
     if (mate && *mate + 1 < t_opp) score += 15.0 + 0.2 * end.x;
-    // Never back across our own goal mouth.
+    // Never back across our own goal mouth, let alone into the goal (a match: a tackle near
+    // our goal line scored for them).
     if (end.x < -40.0 && std::abs(end.y) < 20.0) score -= 30.0;
+    if (crossesOurGoal(path, decay, reach_->model().server.goal_width / 2.0, 1.0, kHorizon)) {
+        score -= 100.0;
+    }
     // Out of play: a throw-in in our half is almost as bad as losing it there.
     if (!insidePitch(end, 0.0)) score -= v.ball.pos.x < 0.0 ? 4.0 : 8.0;
     return score;

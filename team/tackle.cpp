@@ -3,6 +3,8 @@
 // v12+ acceleration) and Referee::checkFoul's rule for when an ordinary tackle is a charge.
 #include "team/tackle.h"
 
+#include "team/goalie_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,6 +76,7 @@ std::optional<TackleChoice> chooseTackle(const physics::Model& model, const Kick
         const Vec2 next = own.ball.pos + vel;
         // Never into or across the front of our own goal.
         if (next.x < -47.0 && std::abs(next.y) < 12.0 && vel.x < 0.0) continue;
+        if (crossesOurGoal(BallPath{own.ball.pos, vel}, sp.ball_decay, sp.goal_width / 2.0, 1.0, 50)) continue;
         // The tackled ball is a loose ball that we cannot follow (tackle_cycles): judge it as a
         // clearance (matches: 327 of 389 tackles moved the ball, 75 kept it, the direction then
         // being "forward" whoever was there).

@@ -81,6 +81,25 @@ TEST(TeamBrain, RisksTheChargeOutsideOurAreaNotInsideIt) {
     EXPECT_NE(at({-45.0, 5.0}).intent, "tackle");
 }
 
+TEST(Tackle, NeverIntoOurOwnGoal) {
+    const auto m = defaultModel();
+    const ReachModel reach(m);
+    const KickPlanner planner(reach);
+    // A shot at 2.5 m/cycle passes 1.6 m in front of us, 8.5 m out (a match's own goal came
+    // from the tackle on such a ball): no tackle direction may keep it, or send it, on target.
+    const Vec2 ball{-44.0, 0.0}, self{-43.5, 1.5};
+    for (const Vec2 shot : {Vec2{-2.5, -0.3}, Vec2{-2.5, 0.5}, Vec2{-2.4, -1.0}}) {
+        auto v = playOnView(m, 3, self, ball, shot);
+        v.self.body_rad = (ball - self).angleRad();
+        v.opponents.push_back(player(9, {-38.0, 1.0}));
+        const auto t = chooseTackle(m, planner, v, 0.3, true, true);
+        if (!t) continue;
+        EXPECT_FALSE(crossesOurGoal(BallPath{v.ball.pos, t->ball_vel}, m.server.ball_decay,
+                                    m.server.goal_width / 2.0, 1.0, 50))
+            << "shot " << shot.x << "," << shot.y << " dir " << t->dir_deg;
+    }
+}
+
 TEST(TeamBrain, NoTackleThatLandsTheBallAtAnOpponentsFeet) {
     const auto m = defaultModel();
     const ReachModel reach(m);
