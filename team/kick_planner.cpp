@@ -289,7 +289,15 @@ double KickPlanner::loosePathScore(const TeamView& v, const BallPath& path, int*
     const auto mate = teammatesReach(v, gone, std::min(t_opp, kHorizon));
     const Vec2 end = path.at(std::min(t_opp, 30), decay);
     double score = std::min(t_opp, 30) * 0.5 + 0.3 * end.x;
-    if (mate && *mate + 1 < t_opp) score += 15.0 + 0.2 * end.x;
+    // A teammate first: the surer, the better. A race that is close or lost near our goal is
+    // a shot for them if they win it; at the touch line a throw-in (matches: 9 of 19 goals
+    // that followed our touch came from a clearance out of our area taken 20-25 m out).
+    const int margin = mate ? t_opp - (*mate + 1) : -1;
+    if (margin >= 1) score += 15.0 * std::min(1.0, margin / 3.0) + 0.2 * end.x;
+    if (margin < 3) {
+        const double d = (end - Vec2{-pitch::kHalfLength, 0.0}).norm();
+        score -= 0.5 * std::max(0.0, 35.0 - d);
+    }
     // Never back across our own goal mouth, let alone into the goal (a match: a tackle near
     // our goal line scored for them).
     if (end.x < -40.0 && std::abs(end.y) < 20.0) score -= 30.0;

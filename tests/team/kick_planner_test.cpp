@@ -113,5 +113,33 @@ TEST(KickPlanner, DribblesIntoSpaceAndClearsUnderPressure) {
     EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Clear);
 }
 
+TEST(KickPlanner, ClearsWideRatherThanIntoACloseRaceInFrontOfOurGoal) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    // In our area, pressed from the side: a teammate 10 m out in the middle, an opponent 4.5 m
+    // behind him (the cheap model gives us the ball there 2 cycles sooner, within its errors).
+    // Lost, that race is a shot; a clearance to the wing reaches them late, 30 m from goal.
+    auto v = playOnView(m, 4, {-42.0, 3.0}, {-41.4, 3.0});
+    v.self.body_rad = 0.0;
+    v.opponents.push_back(player(9, {-42.2, 4.4}));
+    auto mate = player(6, {-31.0, 2.5});
+    mate.body_rad = geom::kPi;
+    v.teammates.push_back(mate);
+    auto opp = player(10, {-26.5, 2.5});
+    opp.body_rad = geom::kPi;
+    v.opponents.push_back(opp);
+    // Their wide men take a ball to the touch line late, about 30 m from our goal.
+    v.opponents.push_back(player(7, {-20.0, 25.0}));
+    v.opponents.push_back(player(8, {-20.0, -19.0}));
+    const Vec2 to_mate = (mate.pos - v.ball.pos) / (mate.pos - v.ball.pos).norm();
+    const BallPath central{v.ball.pos, to_mate * 2.5};
+    const BallPath wide{v.ball.pos, Vec2::polar(2.5, geom::degToRad(60.0))};
+    int t_central = 0, t_wide = 0;
+    const double s_central = kp.loosePathScore(v, central, &t_central);
+    const double s_wide = kp.loosePathScore(v, wide, &t_wide);
+    EXPECT_GT(s_wide, s_central);
+}
+
 }  // namespace
 }  // namespace rc2d::team
