@@ -22,7 +22,8 @@
 #   -T SECONDS    wall-clock limit per match, after which it is stopped (default 1800)
 #   -e "FLAGS"    extra flags for our players (passed to OUR_START_SH after --, e.g.
 #                 "--log-level debug")
-# No extra time and no penalty shoot-out. The server comes from $RCSSSERVER or PATH. Every
+# `scripts/series_stats.py table DIR` prints DIR/series.json as the Markdown table of
+# docs/benchmarks.md. No extra time and no penalty shoot-out. The server comes from $RCSSSERVER or PATH. Every
 # process the script starts (server and both teams, each in its own process group) is stopped
 # when a match ends, on Ctrl-C and on any exit.
 set -euo pipefail

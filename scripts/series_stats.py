@@ -4,6 +4,7 @@
 
   series_stats.py match DIR --us NAME   one match directory: prints the block, writes DIR/summary.json
   series_stats.py total DIR --us NAME   every DIR/m*/summary.json: prints the totals, writes DIR/series.json
+  series_stats.py table DIR             DIR/series.json as a Markdown table, one row per match and the total
 
 Definitions (all from the game log; "us" is the team called NAME, "them" the other):
   touch        a successful kick (the server's kick counter went up), a successful tackle (the
@@ -529,7 +530,46 @@ def total(d, us):
     return summary
 
 
+def table(d):
+    """The per-match Markdown table of DIR/series.json (as docs/benchmarks.md shows it)."""
+    fn = os.path.join(d, "series.json")
+    try:
+        summary = json.load(open(fn))
+        runs = [r for r in summary["per_match"] if "error" not in r]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        print("series_stats.py table: cannot read %s: %s" % (fn, e), file=sys.stderr)
+        return 2
+    if not runs:
+        print("series_stats.py table: %s has no analysed match" % fn, file=sys.stderr)
+        return 2
+
+    def row(label, side, score, u, t, poss, terr):
+        return ("| %s | %s | %s | %d (%d) / %d (%d) | %d/%d / %d/%d | %d (%d) / %d (%d) | %d / %d | %d %% | %d / %d / %d %% |"
+                % (label, side, score, u["shots"], u["shots_on_target"], t["shots"], t["shots_on_target"],
+                   u["passes_completed"], u["passes"], t["passes_completed"], t["passes"],
+                   u["tackles"], u["tackles_won"], t["tackles"], t["tackles_won"], u["fouls"], t["fouls"],
+                   round(100 * poss), round(100 * terr["defensive"]), round(100 * terr["middle"]),
+                   round(100 * terr["attacking"])))
+
+    print("| match | our side | score | shots (on target) us / them | passes completed/tried us / them "
+          "| tackles (won) us / them | fouls us / them | possession us | territory def / mid / att |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for k, r in enumerate(runs, 1):
+        u, t = r["teams_stats"]["us"], r["teams_stats"]["them"]
+        print(row(str(k), r["our_side"], "%d-%d" % (r["score"]["us"], r["score"]["them"]), u, t,
+                  u["possession"], r["territory"]))
+    agg = summary["totals"]
+    n = len(runs)
+    score = "**%d-%d** (mean %.2f-%.2f)" % (agg["us"]["goals"], agg["them"]["goals"],
+                                           agg["us"]["goals"] / n, agg["them"]["goals"] / n)
+    print(row("**all %d**" % n, "", score, agg["us"], agg["them"], agg["us"]["possession"],
+              summary["territory"]))
+    return 0
+
+
 def main(argv):
+    if len(argv) >= 3 and argv[1] == "table":
+        return table(argv[2])
     if len(argv) < 3 or argv[1] not in ("match", "total"):
         print(__doc__)
         return 2
