@@ -54,6 +54,20 @@ TEST(Formation, TheShippedFileIsTheBuiltInDefault) {
     }
 }
 
+TEST(Formation, TheBackFourClosesUpOnTheBallsLineToGoalNearOurGoal) {
+    // With the ball 20-30 m from our goal (defence set), every one of the back four stands
+    // within 10 m (sideways) of the line from the ball to our goal centre, at his own depth.
+    const Formation& f = Formation::defaultFormation();
+    for (const Vec2 ball : {Vec2{-42.0, 0.0}, Vec2{-36.0, 10.0}, Vec2{-30.0, -12.0}, Vec2{-33.0, 4.0}}) {
+        for (int u = 2; u <= 5; ++u) {
+            const Vec2 p = f.position(u, ball, Situation::Defence);
+            const double line_y = ball.y * (p.x + 52.5) / (ball.x + 52.5);
+            EXPECT_LE(std::abs(p.y - line_y), 10.0)
+                << "unum " << u << " at (" << p.x << "," << p.y << ") for ball (" << ball.x << "," << ball.y << ")";
+        }
+    }
+}
+
 TEST(Formation, SamplesAreReproducedAndMirrored) {
     const Formation& f = Formation::defaultFormation();
     ASSERT_FALSE(f.samples().empty());
