@@ -316,8 +316,14 @@ TeamAction intercept(const Cycle& c) {
         // The policies plan on the noise-free model, as rc2d eval's episodes do (with the
         // server's noisy model mb's ball prediction followed one fixed noise draw); the
         // world's model, with that noise, tells auto to choose by expected cycles under it.
-        const auto d = skills::decideIntercept(*c.intercept, c.plan_model, self, ball,
-                                               c.options.intercept_actions, nullptr, &c.model);
+        auto d = skills::decideIntercept(*c.intercept, c.plan_model, self, ball,
+                                         c.options.intercept_actions, nullptr, &c.model);
+        // The policies plan full-power dashes; a tired player dashes only what the stamina
+        // recovers, or effort and recovery drop for the rest of the half (series: seven of our
+        // players ended a half below effort_dec_thr once the defence chased dribblers).
+        if (auto* dash = std::get_if<physics::Dash>(&d.command)) {
+            dash->power = staminaAwarePower(c.model, v.self, dash->power);
+        }
         // No command is a decision too (the ball comes to us): waiting, as in the episode.
         return {d.command, "intercept"};
     }
@@ -326,7 +332,7 @@ TeamAction intercept(const Cycle& c) {
     const int t = c.race.self ? *c.race.self : 10;
     const Vec2 target = path.at(t, c.reach.ballDecay());
     const double tol = c.reach.reachRadius(moverOf(v.self)) * 0.5;
-    auto cmd = goTo(c.model, v.self, target, tol, 100.0);
+    auto cmd = goTo(c.model, v.self, target, tol, staminaAwarePower(c.model, v.self, 100.0));
     if (std::holds_alternative<physics::NoCommand>(cmd)) return faceBall(c);
     return {cmd, "chase"};
 }

@@ -405,6 +405,22 @@ TEST(Movement, OmniDashMovesSidewaysWithoutTurning) {
     EXPECT_TRUE(std::holds_alternative<physics::Turn>(goTo(m, self, {0.0, -1.5}, 0.2, 100.0)));
 }
 
+TEST(TeamBrain, ATiredChaserDashesOnlyWhatTheStaminaRecovers) {
+    const auto m = defaultModel();
+    // A loose ball rolling away, nobody else near: we chase it.
+    auto v = playOnView(m, 7, {0.0, 0.0}, {6.0, 0.0}, {0.8, 0.0});
+    v.self.body_rad = 0.0;
+    v.self.stamina = 8000.0;
+    const auto fresh = makeBrain(m).decide(v);
+    ASSERT_TRUE(is<physics::Dash>(fresh)) << fresh.intent;
+    EXPECT_DOUBLE_EQ(std::get<physics::Dash>(fresh.body).power, 100.0);
+    // Near effort_dec_thr (2400 of 8000) the same chase dashes at stamina_inc_max (45).
+    v.self.stamina = 2600.0;
+    const auto tired = makeBrain(m).decide(v);
+    ASSERT_TRUE(is<physics::Dash>(tired)) << tired.intent;
+    EXPECT_LE(std::get<physics::Dash>(tired.body).power, m.types[0].stamina_inc_max + 1e-9);
+}
+
 TEST(Movement, DashPowerFollowsEffortStaminaAndCapacity) {
     const auto m = defaultModel();
     SelfView self;
