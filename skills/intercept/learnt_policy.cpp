@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -123,6 +125,86 @@ double greedyLookahead(const ph::Model& noise_free, const SimState& s,
     return best;
 }
 
+std::uint64_t stateSeed(const SimState& s) {
+    const double xs[] = {s.ball.pos.x, s.ball.pos.y, s.ball.vel.x, s.ball.vel.y, s.self.pos.x,
+                         s.self.pos.y, s.self.vel.x, s.self.vel.y, s.self.body_rad};
+    std::uint64_t h = 0x243F6A8885A308D3ULL;
+    for (double x : xs) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &x, sizeof bits);
+        h = ph::Rng::seedFor(h, bits);
+    }
+    return h;
+}
+
+double noisyLookahead(const ph::Model& noise_free, const ph::Model& world, const SimState& s,
+                      const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
+                      const LearntNoiseConfig& noise, NoisyLookaheadScratch& sc, int* best_index) {
+    auto& actions = sc.actions;
+    buildLearntActions(noise_free, s, cfg, actions);
+    ph::Rng rng0(0);  // noise-free: never drawn from
+    sc.q_nf.resize(actions.size());
+    sc.order.resize(actions.size());
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+        sc.q_nf[i] = actionValue(noise_free, s, actions[i], v, rng0);
+        sc.order[i] = static_cast<int>(i);
+    }
+    // The noise-free ranking; ties by index, so order[0] is greedyLookahead's argmin.
+    const std::size_t m = noise.contenders > 0
+                              ? std::min(actions.size(), static_cast<std::size_t>(noise.contenders))
+                              : actions.size();
+    std::partial_sort(sc.order.begin(), sc.order.begin() + static_cast<std::ptrdiff_t>(m),
+                      sc.order.end(), [&](int a, int b) {
+                          const double qa = sc.q_nf[static_cast<std::size_t>(a)];
+                          const double qb = sc.q_nf[static_cast<std::size_t>(b)];
+                          return qa < qb || (qa == qb && a < b);
+                      });
+    // K streams seeded from the state: deterministic for a given input, and copied per action
+    // so every action meets the same draws (a paired comparison).
+    const int k_n = std::max(1, noise.samples);
+    const std::uint64_t base = noise.seed ^ stateSeed(s);
+    sc.streams.clear();
+    for (int k = 0; k < k_n; ++k)
+        sc.streams.emplace_back(ph::Rng::seedFor(base, static_cast<std::uint64_t>(k)));
+    auto score = [&](const LearntAction& a) {
+        double sum = 0.0, sum2 = 0.0;
+        for (int k = 0; k < k_n; ++k) {
+            ph::Rng r = sc.streams[static_cast<std::size_t>(k)];
+            SimState n = s;
+            n.advance(world, a.command, r);
+            double val = 0.0;
+            if (noise.depth >= 2)
+                val = n.kickable(noise_free) ? 0.0 : greedyLookahead(noise_free, n, v, cfg, sc.inner);
+            else
+                val = successorValue(noise_free, n, v);
+            sum += val;
+            sum2 += val * val;
+        }
+        const double mean = sum / k_n;
+        const double var = std::max(0.0, sum2 / k_n - mean * mean);
+        return a.cost + mean + noise.risk * std::sqrt(var);
+    };
+    const int nf_best = sc.order[0];
+    const double q_keep = score(actions[static_cast<std::size_t>(nf_best)]);
+    double best_q = q_keep;
+    int best = nf_best;
+    for (std::size_t j = 1; j < m; ++j) {
+        const int i = sc.order[j];
+        const double q = score(actions[static_cast<std::size_t>(i)]);
+        if (q < q_keep - noise.margin && q < best_q) {
+            best_q = q;
+            best = i;
+        }
+    }
+    if (best_index) *best_index = best;
+    return best_q;
+}
+
+LearntNoiseConfig defaultLearntNoiseConfig() {
+    LearntNoiseConfig c;
+    return c;
+}
+
 std::string learntMetadata(const LearntActionConfig& cfg, const std::string& note) {
     std::ostringstream s;
     s.precision(17);
@@ -188,6 +270,12 @@ std::string defaultLearntModelPath() {
     return (std::filesystem::path(RC2D_SOURCE_DIR) / rel).string();
 }
 
+std::string defaultLearntNoisyModelPath() {
+    const std::string rel = "models/learnt_intercept_noisy.rc2dv";
+    if (std::filesystem::exists(rel)) return rel;
+    return (std::filesystem::path(RC2D_SOURCE_DIR) / rel).string();
+}
+
 LearntPolicy::LearntPolicy(std::shared_ptr<const valuefn::ValueFunction> v, LearntActionConfig cfg)
     : v_(std::move(v)), cfg_(std::move(cfg)), run_cfg_(cfg_) {
     scratch_.reserve(128);
@@ -211,53 +299,90 @@ InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
     run_cfg_.action_set = ctx.action_set;  // the caller decides classic or modern
     int best = 0;
     const physics::Model& world = worldModelOf(ctx);
-    double q = 0.0;
-    if (noise_samples_ > 0 && hasMotionNoise(world)) {
-        // Expected successor value under the world's noise: a plan that only just reaches the
-        // ball noise-free scores what its noisy successors are worth.
+    if ((noise_.samples > 0 || v_noisy_) && hasMotionNoise(world)) {
+        // Under noise: the noisy value where there is one, scored over noisy successors when
+        // samples > 0. A noise-free world never comes here.
+        const valuefn::ValueFunction& v = v_noisy_ ? *v_noisy_ : *v_;
         const SimState s0 = simStateOf(ctx);
-        buildLearntActions(nf, s0, run_cfg_, scratch_);
-        q = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < scratch_.size(); ++i) {
-            double sum = 0.0;
-            for (int k = 0; k < noise_samples_; ++k) {
-                ph::Rng rng(ph::Rng::seedFor(noise_seed_, static_cast<std::uint64_t>(k)));
-                SimState n = s0;
-                n.advance(world, scratch_[i].command, rng);
-                sum += successorValue(nf, n, *v_);
-            }
-            const double qi = scratch_[i].cost + sum / noise_samples_;
-            if (qi < q) {
-                q = qi;
-                best = static_cast<int>(i);
-            }
+        InterceptDecision d;
+        if (noise_.samples > 0) {
+            const double q = noisyLookahead(nf, world, s0, v, run_cfg_, noise_, noisy_scratch_, &best);
+            d.command = noisy_scratch_.actions[static_cast<std::size_t>(best)].command;
+            d.predicted_cycles = static_cast<int>(std::lround(q));
+        } else {
+            const double q = greedyLookahead(nf, s0, v, run_cfg_, scratch_, &best);
+            d.command = scratch_[static_cast<std::size_t>(best)].command;
+            d.predicted_cycles = static_cast<int>(std::lround(q));
         }
-    } else {
-        q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
+        return d;
     }
+    const double q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
     InterceptDecision d;
     d.command = scratch_[static_cast<std::size_t>(best)].command;
     d.predicted_cycles = static_cast<int>(std::lround(q));
     return d;
 }
 
-// `learnt[:model=FILE]`: the shipped model when no file is given. A model that does not load is
-// a start-up error (std::invalid_argument, like every other bad policy spec).
+namespace {
+
+int intOption(const std::string& key, const std::string& v, int lo, int hi) {
+    int x = 0;
+    const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (ec != std::errc() || ptr != v.data() + v.size() || x < lo || x > hi)
+        throw std::invalid_argument("learnt: option " + key + " needs an integer in " + std::to_string(lo) +
+                                    ".." + std::to_string(hi) + ", got '" + v + "'");
+    return x;
+}
+
+double cyclesOption(const std::string& key, const std::string& v) {
+    double x = 0.0;
+    const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (ec != std::errc() || ptr != v.data() + v.size() || !(x >= 0.0 && x <= 100.0))
+        throw std::invalid_argument("learnt: option " + key + " needs a number in 0..100, got '" + v + "'");
+    return x;
+}
+
+}  // namespace
+
+// `learnt[:model=FILE,noisy_model=FILE|none,samples=K,contenders=M,margin=C,risk=R,depth=D,seed=S]`: the shipped
+// model when no file is given, the noisy lookahead of defaultLearntNoiseConfig() unless the
+// options say otherwise. A model that does not load is a start-up error (std::invalid_argument,
+// like every other bad policy spec).
 std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options) {
     std::string model = defaultLearntModelPath();
-    int samples = kLearntNoiseSamples;
+    std::optional<std::string> noisy_model;
+    LearntNoiseConfig noise = defaultLearntNoiseConfig();
     for (const auto& [k, v] : options) {
         if (k == "model") model = v;
-        else if (k == "samples") {
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), samples);
-            if (ec != std::errc() || ptr != v.data() + v.size() || samples < 0 || samples > 64)
-                throw std::invalid_argument("learnt: option samples needs an integer in 0..64, got '" + v + "'");
+        else if (k == "noisy_model") noisy_model = v;
+        else if (k == "samples") noise.samples = intOption(k, v, 0, 64);
+        else if (k == "contenders") noise.contenders = intOption(k, v, 0, 1000);
+        else if (k == "depth") noise.depth = intOption(k, v, 1, 2);
+        else if (k == "margin") noise.margin = cyclesOption(k, v);
+        else if (k == "risk") noise.risk = cyclesOption(k, v);
+        else if (k == "seed") {
+            std::uint64_t sd = 0;
+            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), sd);
+            if (ec != std::errc() || ptr != v.data() + v.size() || v.empty())
+                throw std::invalid_argument("learnt: option seed needs a non-negative integer, got '" + v + "'");
+            noise.seed = sd;
         }
         else throw std::invalid_argument("learnt: unknown option '" + k + "'");
     }
     auto p = LearntPolicy::fromFile(model);
     if (!p) throw std::invalid_argument("learnt: " + p.message());
-    p.value()->setNoiseSamples(samples);
+    p.value()->setNoiseConfig(noise);
+    // The shipped model comes with its noisy refit; another model only with noisy_model=FILE.
+    if (!noisy_model && options.find("model") == options.end() &&
+        std::filesystem::exists(defaultLearntNoisyModelPath()))
+        noisy_model = defaultLearntNoisyModelPath();
+    if (noisy_model && *noisy_model != "none") {
+        auto nv = valuefn::loadValue(*noisy_model);
+        if (!nv) throw std::invalid_argument("learnt: noisy_model: " + nv.message());
+        if (nv.value().value->inputDim() != 6)
+            throw std::invalid_argument("learnt: noisy_model: " + *noisy_model + ": value function is not 6-D");
+        p.value()->setNoisyValue(std::shared_ptr<const valuefn::ValueFunction>(std::move(nv.value().value)));
+    }
     return std::unique_ptr<InterceptPolicy>(std::move(p.value()));
 }
 

@@ -86,12 +86,54 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
 /// i.e. `--model` of rc2d eval and rc2d play).
 std::string defaultLearntModelPath();
 
-/// Noisy samples per action of the learnt lookahead under a noisy world (LearntPolicy::
-/// setNoiseSamples; the factory's `samples=` option overrides it).
-inline constexpr int kLearntNoiseSamples = 0;
+/// The shipped value under the server's noise (models/learnt_intercept_noisy.rc2dv, the
+/// shipped model refitted by `rc2d finetune-noisy`), found like defaultLearntModelPath().
+std::string defaultLearntNoisyModelPath();
 
-/// The factory's maker of `learnt[:model=FILE]`; throws std::invalid_argument when the model
-/// does not load or an option is unknown (start-up only).
+/// How the learnt lookahead scores actions when the world draws motion noise (player_rand or
+/// ball_rand > 0); a noise-free world always takes greedyLookahead.
+struct LearntNoiseConfig {
+    int samples = 0;      ///< K noisy successors per scored action; 0: the noise-free lookahead always
+    int contenders = 0;   ///< only the M best actions by the noise-free Q are scored under noise (0: all)
+    double margin = 0.0;  ///< cycles: the noise-free choice is left only for a noisy Q lower by more
+    double risk = 0.0;    ///< Q adds risk x the standard deviation of the K successor values
+    int depth = 1;        ///< 1: mean V(s'_k); 2: mean of the noise-free lookahead's min Q from s'_k
+    std::uint64_t seed = 1;  ///< mixed with the state's hash into the K streams
+};
+
+/// A seed from the exact bits of the state (ball and player position, velocity, body): the
+/// same state gives the same noise draws, so the noisy lookahead is a function of its input.
+std::uint64_t stateSeed(const SimState& s);
+
+/// Scratch space of noisyLookahead (reused, no allocation once warm).
+struct NoisyLookaheadScratch {
+    std::vector<LearntAction> actions;
+    std::vector<LearntAction> inner;  ///< depth 2: the successors' actions
+    std::vector<double> q_nf;
+    std::vector<int> order;
+    std::vector<physics::Rng> streams;
+};
+
+/// The lookahead under a noisy world: the noise-free Q of every action as in greedyLookahead,
+/// then the `contenders` best of them scored by cost(a) + the mean (+ risk x sd) over K
+/// successors stepped through `world` with K seeded noise streams (Rng(seedFor(seed ^
+/// stateSeed(s), k)), the same K streams for every action: common random numbers). The
+/// noise-free argmin is kept unless a contender's noisy Q is lower by more than `margin`.
+/// Returns the chosen action's noisy Q; best_index gets it (index into scratch.actions). With a
+/// noise-free `world` every successor is the noise-free one and the choice is greedyLookahead's.
+double noisyLookahead(const physics::Model& noise_free, const physics::Model& world,
+                      const SimState& s, const valuefn::ValueFunction& v,
+                      const LearntActionConfig& cfg, const LearntNoiseConfig& noise,
+                      NoisyLookaheadScratch& scratch, int* best_index = nullptr);
+
+/// The noisy lookahead of the shipped `learnt` (the factory's default, `samples=0` for none);
+/// chosen on a held-out situation set (docs/benchmarks.md "learnt under noise").
+LearntNoiseConfig defaultLearntNoiseConfig();
+
+/// The factory's maker of `learnt[:model=FILE,noisy_model=FILE|none,samples=K,contenders=M,
+/// margin=C,risk=R,depth=D,seed=S]` (LearntNoiseConfig; noisy_model: the value under noise,
+/// by default the shipped one with the shipped model, none with another model); throws
+/// std::invalid_argument when a model does not load or an option is unknown (start-up only).
 std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, std::string>& options);
 
 /// The `learnt` InterceptPolicy: greedy one-step lookahead through the physics model over a
@@ -105,14 +147,15 @@ public:
     std::string name() const override { return "learnt"; }
     InterceptDecision decide(const InterceptContext& ctx) override;
 
-    /// Under a noisy world (InterceptContext::world, else the context's model): score each
-    /// action by the mean successor value over `samples` seeded noisy steps of that world
-    /// (common random numbers across the actions; sample k uses Rng(seedFor(seed, k))) instead
-    /// of the one noise-free successor. 0 = always the noise-free lookahead.
-    void setNoiseSamples(int samples, std::uint64_t seed = 1) {
-        noise_samples_ = samples;
-        noise_seed_ = seed;
-    }
+    /// Under a noisy world (InterceptContext::world, else the context's model) with
+    /// noise.samples > 0 the action comes from noisyLookahead; otherwise (and always in a
+    /// noise-free world) from greedyLookahead. Default: samples = 0.
+    void setNoiseConfig(const LearntNoiseConfig& noise) { noise_ = noise; }
+    const LearntNoiseConfig& noiseConfig() const { return noise_; }
+    /// The value the lookahead uses when the world draws motion noise (null: the noise-free
+    /// value there too). A noise-free world never uses it.
+    void setNoisyValue(std::shared_ptr<const valuefn::ValueFunction> v) { v_noisy_ = std::move(v); }
+    const valuefn::ValueFunction* noisyValue() const { return v_noisy_.get(); }
 
     const LearntActionConfig& config() const { return cfg_; }
     const valuefn::ValueFunction& value() const { return *v_; }
@@ -120,12 +163,13 @@ public:
 private:
 
     std::shared_ptr<const valuefn::ValueFunction> v_;
+    std::shared_ptr<const valuefn::ValueFunction> v_noisy_;
     LearntActionConfig cfg_;
     LearntActionConfig run_cfg_;  ///< cfg_ with the context's action set (no per-call copy)
     std::vector<LearntAction> scratch_;
     physics::NoiseFreeCache nf_;  ///< the planning model of the caller's model
-    int noise_samples_ = 0;
-    std::uint64_t noise_seed_ = 1;
+    LearntNoiseConfig noise_;
+    NoisyLookaheadScratch noisy_scratch_;
 };
 
 }  // namespace rc2d::skills

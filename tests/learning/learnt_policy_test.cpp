@@ -123,5 +123,157 @@ TEST(LearntPolicy, ModelFileRoundTripAndBadMetadata) {
     std::filesystem::remove(path);
 }
 
+/// V = distance + a wobble in the player's position and body: many actions with distinct,
+/// non-tied values, so a different successor is likely to change the choice.
+class WobblyValue final : public valuefn::ValueFunction {
+public:
+    explicit WobblyValue(double scale = 1.0, double offset = 0.0) : scale_(scale), offset_(offset) {}
+    std::string kind() const override { return "test"; }
+    int inputDim() const override { return 6; }
+    double evaluate(std::span<const double> x) const override {
+        const auto s = valuefn::denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]});
+        return offset_ + scale_ * (s.dist + 0.7 * std::sin(7.0 * s.dist + 3.0 * x[1]) + 0.3 * std::cos(11.0 * x[5]));
+    }
+    valuefn::FitReport fit(const Eigen::MatrixXd&, const Eigen::VectorXd&, const valuefn::FitOptions&) override { return {}; }
+    void update(std::span<const double>, double, double) override {}
+    void savePayload(valuefn::ByteWriter&) const override {}
+    std::size_t parameterCount() const override { return 0; }
+    std::string describe() const override { return "wobbly"; }
+    std::unique_ptr<ValueFunction> clone() const override { return std::make_unique<WobblyValue>(scale_, offset_); }
+
+private:
+    double scale_, offset_;
+};
+
+ph::Model noisyModel() { return ph::Model::withDefaultType(params::ServerParams::v19Defaults()); }
+
+std::vector<SimState> someStates() {
+    std::vector<SimState> out;
+    for (int i = 0; i < 12; ++i) {
+        SimState s;
+        s.ball.pos = {3.0 + 1.3 * i, -4.0 + 0.9 * i};
+        s.ball.vel = {-0.8 + 0.15 * i, 0.6 - 0.1 * i};
+        s.self.vel = {0.05 * (i % 4), -0.03 * (i % 3)};
+        s.self.body_rad = 0.4 * i - 2.0;
+        s.self.pending_body_rad = s.self.body_rad;
+        out.push_back(s);
+    }
+    return out;
+}
+
+LearntActionConfig aimedConfig() {
+    LearntActionConfig c;
+    c.turn_step_deg = 10.0;
+    c.aimed_turns = 30;
+    return c;
+}
+
+TEST(LearntNoise, NoisyLookaheadIsDeterministicForAStateAndSeed) {
+    const auto w = noisyModel();
+    const auto nf = w.noiseFree();
+    const WobblyValue v;
+    LearntNoiseConfig n;
+    n.samples = 6;
+    n.contenders = 8;
+    int differs = 0;
+    for (const auto& s : someStates()) {
+        NoisyLookaheadScratch a, b, c;
+        int ia = -1, ib = -1, ic = -1;
+        const double qa = noisyLookahead(nf, w, s, v, aimedConfig(), n, a, &ia);
+        // A scratch that has seen another state first: no state carried over.
+        noisyLookahead(nf, w, someStates()[0], v, aimedConfig(), n, b);
+        const double qb = noisyLookahead(nf, w, s, v, aimedConfig(), n, b, &ib);
+        EXPECT_EQ(qa, qb);
+        EXPECT_EQ(ia, ib);
+        LearntNoiseConfig other = n;
+        other.seed = 2;
+        const double qc = noisyLookahead(nf, w, s, v, aimedConfig(), other, c, &ic);
+        differs += qc != qa;
+    }
+    EXPECT_GT(differs, 0);  // the seed reaches the draws
+    // The state itself seeds the streams: two states differing in one bit get other seeds.
+    SimState s = someStates()[3], t = s;
+    t.ball.pos.x = std::nextafter(t.ball.pos.x, 100.0);
+    EXPECT_NE(stateSeed(s), stateSeed(t));
+    EXPECT_EQ(stateSeed(s), stateSeed(someStates()[3]));
+}
+
+TEST(LearntNoise, NoisyLookaheadEqualsTheNoiseFreeOneWhenTheSuccessorsAreNoiseFree) {
+    const auto nf = noisyModel().noiseFree();
+    const WobblyValue v;
+    for (int contenders : {0, 5}) {
+        LearntNoiseConfig n;
+        n.samples = 4;
+        n.contenders = contenders;
+        n.risk = 0.5;  // no spread among identical successors
+        for (const auto& s : someStates()) {
+            std::vector<LearntAction> acts;
+            NoisyLookaheadScratch sc;
+            int ig = -1, in = -1;
+            const double qg = greedyLookahead(nf, s, v, aimedConfig(), acts, &ig);
+            const double qn = noisyLookahead(nf, nf, s, v, aimedConfig(), n, sc, &in);
+            EXPECT_EQ(ig, in);
+            EXPECT_DOUBLE_EQ(qg, qn);
+        }
+    }
+}
+
+TEST(LearntNoise, NoisyPathOnlyWhenTheWorldIsNoisy) {
+    const auto w = noisyModel();
+    const auto nf = w.noiseFree();
+    auto v = std::make_shared<WobblyValue>();
+    auto vn = std::make_shared<WobblyValue>(-1.0, 40.0);  // the opposite preference: easy to tell apart
+    LearntPolicy p(v, aimedConfig());
+    LearntNoiseConfig n;
+    n.samples = 4;
+    n.contenders = 6;
+    p.setNoiseConfig(n);
+    p.setNoisyValue(vn);
+    int noisy_differs = 0;
+    for (const auto& s : someStates()) {
+        InterceptContext ctx;
+        ctx.model = &nf;
+        ctx.self = s.self;
+        ctx.ball = s.ball;
+        std::vector<LearntAction> acts;
+        int ig = -1;
+        greedyLookahead(nf, s, *v, aimedConfig(), acts, &ig);
+        // Noise-free world (none given, or a noise-free one): the noise-free lookahead over v.
+        EXPECT_EQ(p.decide(ctx).command, acts[static_cast<std::size_t>(ig)].command);
+        ctx.world = &nf;
+        EXPECT_EQ(p.decide(ctx).command, acts[static_cast<std::size_t>(ig)].command);
+        // A noisy world: the noisy lookahead over the noisy value.
+        ctx.world = &w;
+        NoisyLookaheadScratch sc;
+        int in = -1;
+        noisyLookahead(nf, w, s, *vn, aimedConfig(), n, sc, &in);
+        const auto d = p.decide(ctx);
+        EXPECT_EQ(d.command, sc.actions[static_cast<std::size_t>(in)].command);
+        noisy_differs += !(d.command == acts[static_cast<std::size_t>(ig)].command);
+        // The player hands over the server's (noisy) model as its planning model: the same.
+        InterceptContext player = ctx;
+        player.model = &w;
+        player.world = nullptr;
+        EXPECT_EQ(p.decide(player).command, d.command);
+    }
+    EXPECT_GT(noisy_differs, 0);
+}
+
+TEST(LearntNoise, FactoryOptions) {
+    EXPECT_THROW(makeLearntPolicy({{"samples", "65"}}), std::invalid_argument);
+    EXPECT_THROW(makeLearntPolicy({{"depth", "3"}}), std::invalid_argument);
+    EXPECT_THROW(makeLearntPolicy({{"margin", "-1"}}), std::invalid_argument);
+    EXPECT_THROW(makeLearntPolicy({{"noisy_model", "/nonexistent.rc2dv"}}), std::invalid_argument);
+    auto p = makeLearntPolicy({{"samples", "3"}, {"contenders", "2"}, {"margin", "0.5"}, {"seed", "9"}});
+    const auto* lp = dynamic_cast<const LearntPolicy*>(p.get());
+    ASSERT_NE(lp, nullptr);
+    EXPECT_EQ(lp->noiseConfig().samples, 3);
+    EXPECT_EQ(lp->noiseConfig().contenders, 2);
+    EXPECT_DOUBLE_EQ(lp->noiseConfig().margin, 0.5);
+    EXPECT_EQ(lp->noiseConfig().seed, 9U);
+    auto q = makeLearntPolicy({{"noisy_model", "none"}});
+    EXPECT_EQ(dynamic_cast<const LearntPolicy*>(q.get())->noisyValue(), nullptr);
+}
+
 }  // namespace
 }  // namespace rc2d::skills
