@@ -201,7 +201,13 @@ double noisyLookahead(const ph::Model& noise_free, const ph::Model& world, const
 }
 
 LearntNoiseConfig defaultLearntNoiseConfig() {
+    // Chosen on 1000 held-out situations (rc2d situations --seed 2), 3 noise seeds, with the
+    // shipped noisy value: 8 samples of the 5 best actions, margin 0.25 cycles
+    // (docs/benchmarks.md "learnt under noise").
     LearntNoiseConfig c;
+    c.samples = 8;
+    c.contenders = 5;
+    c.margin = 0.25;
     return c;
 }
 
@@ -352,10 +358,14 @@ std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, st
     std::string model = defaultLearntModelPath();
     std::optional<std::string> noisy_model;
     LearntNoiseConfig noise = defaultLearntNoiseConfig();
+    bool samples_given = false;
     for (const auto& [k, v] : options) {
         if (k == "model") model = v;
         else if (k == "noisy_model") noisy_model = v;
-        else if (k == "samples") noise.samples = intOption(k, v, 0, 64);
+        else if (k == "samples") {
+            noise.samples = intOption(k, v, 0, 64);
+            samples_given = true;
+        }
         else if (k == "contenders") noise.contenders = intOption(k, v, 0, 1000);
         else if (k == "depth") noise.depth = intOption(k, v, 1, 2);
         else if (k == "margin") noise.margin = cyclesOption(k, v);
@@ -371,7 +381,6 @@ std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, st
     }
     auto p = LearntPolicy::fromFile(model);
     if (!p) throw std::invalid_argument("learnt: " + p.message());
-    p.value()->setNoiseConfig(noise);
     // The shipped model comes with its noisy refit; another model only with noisy_model=FILE.
     if (!noisy_model && options.find("model") == options.end() &&
         std::filesystem::exists(defaultLearntNoisyModelPath()))
@@ -383,6 +392,11 @@ std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, st
             throw std::invalid_argument("learnt: noisy_model: " + *noisy_model + ": value function is not 6-D");
         p.value()->setNoisyValue(std::shared_ptr<const valuefn::ValueFunction>(std::move(nv.value().value)));
     }
+    // The default noisy lookahead goes with a noisy value: over a noise-free value the mean of
+    // noisy successors was measured slower (docs/benchmarks.md), so without one it is off
+    // unless asked for.
+    if (!p.value()->noisyValue() && !samples_given) noise.samples = 0;
+    p.value()->setNoiseConfig(noise);
     return std::unique_ptr<InterceptPolicy>(std::move(p.value()));
 }
 

@@ -271,8 +271,20 @@ TEST(LearntNoise, FactoryOptions) {
     EXPECT_EQ(lp->noiseConfig().contenders, 2);
     EXPECT_DOUBLE_EQ(lp->noiseConfig().margin, 0.5);
     EXPECT_EQ(lp->noiseConfig().seed, 9U);
+    // The shipped model comes with its noisy refit; none turns it off, another model has none.
+    EXPECT_NE(lp->noisyValue(), nullptr);
     auto q = makeLearntPolicy({{"noisy_model", "none"}});
-    EXPECT_EQ(dynamic_cast<const LearntPolicy*>(q.get())->noisyValue(), nullptr);
+    const auto* lq = dynamic_cast<const LearntPolicy*>(q.get());
+    EXPECT_EQ(lq->noisyValue(), nullptr);
+    // Without a noisy value the default lookahead under noise is the noise-free one ...
+    EXPECT_EQ(lq->noiseConfig().samples, 0);
+    // ... unless samples are asked for; with the shipped noisy value it is the default.
+    auto r = makeLearntPolicy({{"noisy_model", "none"}, {"samples", "4"}});
+    EXPECT_EQ(dynamic_cast<const LearntPolicy*>(r.get())->noiseConfig().samples, 4);
+    auto d = makeLearntPolicy({});
+    EXPECT_EQ(dynamic_cast<const LearntPolicy*>(d.get())->noiseConfig().samples,
+              defaultLearntNoiseConfig().samples);
+    EXPECT_GT(defaultLearntNoiseConfig().samples, 0);
 }
 
 }  // namespace
