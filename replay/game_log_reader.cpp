@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "replay/game_log.h"
-#include "replay/sexp_cursor.h"
 #include "sim/params/param_io.h"
+#include "sim/sexp/cursor.h"
 
 namespace rc2d::replay {
 
@@ -23,7 +23,7 @@ const PlayerFrame* Frame::find(physics::Side side, int unum) const {
 
 namespace {
 
-std::string at(const SexpCursor& c, std::string_view what) {
+std::string at(const sexp::Cursor& c, std::string_view what) {
     return std::string(what) + " at column " + std::to_string(c.pos() + 1);
 }
 
@@ -34,30 +34,30 @@ std::optional<physics::Side> sideOf(std::string_view s) {
 }
 
 // Reads n numbers into out[0..n).
-bool numbers(SexpCursor& c, double* out, int n) {
+bool numbers(sexp::Cursor& c, double* out, int n) {
     for (int i = 0; i < n; ++i) {
-        const auto v = c.number();
+        const auto v = c.tryNumber();
         if (!v) return false;
         out[i] = *v;
     }
     return true;
 }
 
-std::optional<std::string> parsePlayer(SexpCursor& c, int version, PlayerFrame& p) {
+std::optional<std::string> parsePlayer(sexp::Cursor& c, int version, PlayerFrame& p) {
     // "(" already consumed by the caller; next is "(l 1)".
-    if (!c.expect('(')) return at(c, "expected '(' before the player id");
-    const auto side = c.word();
+    if (!c.consume('(')) return at(c, "expected '(' before the player id");
+    const auto side = c.tryWord();
     const auto s = side ? sideOf(*side) : std::nullopt;
     if (!s) return at(c, "expected player side l or r");
     p.side = *s;
-    const auto unum = c.integer();
+    const auto unum = c.tryInteger();
     if (!unum || *unum < 1 || *unum > 11) return at(c, "expected a uniform number 1..11");
     p.unum = static_cast<int>(*unum);
-    if (!c.expect(')')) return at(c, "expected ')' after the player id");
-    const auto type = c.integer();
+    if (!c.consume(')')) return at(c, "expected ')' after the player id");
+    const auto type = c.tryInteger();
     if (!type || *type < 0) return at(c, "expected the player type");
     p.type = static_cast<int>(*type);
-    const auto state = c.integer();
+    const auto state = c.tryInteger();
     if (!state || *state < 0) return at(c, "expected the player state word");
     p.state = static_cast<std::uint32_t>(*state);
     double v[6];
@@ -66,19 +66,19 @@ std::optional<std::string> parsePlayer(SexpCursor& c, int version, PlayerFrame& 
     p.vel = {v[2], v[3]};
     p.body_deg = v[4];
     p.neck_deg = v[5];
-    if (!c.peek('(')) {  // the arm target, printed only while pointing
+    if (!c.next('(')) {  // the arm target, printed only while pointing
         double a[2];
         if (!numbers(c, a, 2)) return at(c, "expected the pointing target or '('");
         p.point_to = Vec2{a[0], a[1]};
     }
     bool seen_stamina = false;
     bool seen_counts = false;
-    while (c.expect('(')) {
-        const auto tag = c.word();
+    while (c.consume('(')) {
+        const auto tag = c.tryWord();
         if (!tag) return at(c, "expected a player sub-item tag");
         if (*tag == "v") {
-            const auto q = c.word();
-            const auto w = c.number();
+            const auto q = c.tryWord();
+            const auto w = c.tryNumber();
             if (!q || (*q != "h" && *q != "l") || !w) return at(c, "bad view mode (v h|l width)");
             p.high_quality = *q == "h";
             p.view_width_deg = *w;
@@ -100,16 +100,16 @@ std::optional<std::string> parsePlayer(SexpCursor& c, int version, PlayerFrame& 
             if (n == 4) p.capacity = st[3];
             seen_stamina = true;
         } else if (*tag == "f") {
-            const auto fs = c.word();
+            const auto fs = c.tryWord();
             const auto fsd = fs ? sideOf(*fs) : std::nullopt;
-            const auto fu = c.integer();
+            const auto fu = c.tryInteger();
             if (!fsd || !fu) return at(c, "bad attention target (f side unum)");
             p.attention_side = *fsd;
             p.attention_unum = static_cast<int>(*fu);
         } else if (*tag == "c") {
             const int n = version >= 6 ? 12 : 11;
             for (int i = 0; i < n; ++i) {
-                const auto k = c.integer();
+                const auto k = c.tryInteger();
                 if (!k) return at(c, "expected " + std::to_string(n) + " command counts");
                 p.counts[static_cast<std::size_t>(i)] = static_cast<int>(*k);
             }
@@ -118,42 +118,42 @@ std::optional<std::string> parsePlayer(SexpCursor& c, int version, PlayerFrame& 
         } else {
             return at(c, "unknown player sub-item '" + std::string(*tag) + "'");
         }
-        if (!c.expect(')')) return at(c, "expected ')' closing (" + std::string(*tag) + " ...)");
+        if (!c.consume(')')) return at(c, "expected ')' closing (" + std::string(*tag) + " ...)");
     }
     if (!seen_stamina) return at(c, "player without (s ...) stamina");
     if (!seen_counts) return at(c, "player without (c ...) counts");
-    if (!c.expect(')')) return at(c, "expected ')' closing the player");
+    if (!c.consume(')')) return at(c, "expected ')' closing the player");
     return std::nullopt;
 }
 
 }  // namespace
 
 std::optional<std::string> parseShowLine(std::string_view line, int version, Frame& frame) {
-    SexpCursor c(line);
-    if (!c.expect('(')) return at(c, "expected '('");
-    const auto tag = c.word();
+    sexp::Cursor c(line);
+    if (!c.consume('(')) return at(c, "expected '('");
+    const auto tag = c.tryWord();
     if (!tag || *tag != "show") return at(c, "expected 'show'");
-    const auto t = c.integer();
+    const auto t = c.tryInteger();
     if (!t) return at(c, "expected the show time");
     frame.time = static_cast<int>(*t);
     // ((b) x y vx vy)
-    if (!c.expect('(') || !c.expect('(') || c.word() != std::optional<std::string_view>("b") ||
-        !c.expect(')')) {
+    if (!c.consume('(') || !c.consume('(') || c.tryWord() != std::optional<std::string_view>("b") ||
+        !c.consume(')')) {
         return at(c, "expected the ball ((b) x y vx vy)");
     }
     double b[4];
     if (!numbers(c, b, 4)) return at(c, "expected ball x y vx vy");
     frame.ball.pos = {b[0], b[1]};
     frame.ball.vel = {b[2], b[3]};
-    if (!c.expect(')')) return at(c, "expected ')' closing the ball");
+    if (!c.consume(')')) return at(c, "expected ')' closing the ball");
     frame.players.clear();
-    while (c.expect('(')) {
+    while (c.consume('(')) {
         PlayerFrame p;
         if (auto err = parsePlayer(c, version, p)) return err;
         frame.players.push_back(p);
     }
-    if (!c.expect(')')) return at(c, "expected ')' closing the show");
-    if (!c.atEnd()) return at(c, "unexpected text after the show");
+    if (!c.consume(')')) return at(c, "expected ')' closing the show");
+    if (!c.finished()) return at(c, "unexpected text after the show");
     return std::nullopt;
 }
 
@@ -162,34 +162,34 @@ namespace {
 // Handles one non-show line; returns an error message or nullopt.
 std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, PlayMode& mode,
                                           int& score_l, int& score_r) {
-    SexpCursor c(line);
-    if (!c.expect('(')) return at(c, "expected '('");
-    const auto tag = c.word();
+    sexp::Cursor c(line);
+    if (!c.consume('(')) return at(c, "expected '('");
+    const auto tag = c.tryWord();
     if (!tag) return at(c, "expected a line tag");
     if (*tag == "playmode") {
-        const auto t = c.integer();
-        const auto m = c.word();
+        const auto t = c.tryInteger();
+        const auto m = c.tryWord();
         const auto pm = m ? playModeFromString(*m) : std::nullopt;
         if (!t || !pm) return at(c, "bad (playmode T mode)");
         mode = *pm;
     } else if (*tag == "team") {
-        const auto t = c.integer();
-        const auto l = c.word();
-        const auto r = c.word();
-        const auto sl = c.integer();
-        const auto sr = c.integer();
+        const auto t = c.tryInteger();
+        const auto l = c.tryWord();
+        const auto r = c.tryWord();
+        const auto sl = c.tryInteger();
+        const auto sr = c.tryInteger();
         if (!t || !l || !r || !sl || !sr) return at(c, "bad (team T left right score_l score_r)");
         log.team_l = *l;
         log.team_r = *r;
         score_l = static_cast<int>(*sl);
         score_r = static_cast<int>(*sr);
         // Penalty shoot-out counts may follow; they are not needed for replay.
-        while (c.integer()) {
+        while (c.tryInteger()) {
         }
     } else if (*tag == "msg") {
-        const auto t = c.integer();
-        const auto board = c.integer();
-        const auto text = c.quoted();
+        const auto t = c.tryInteger();
+        const auto board = c.tryInteger();
+        const auto text = c.tryQuoted();
         if (!t || !board || !text) return at(c, "bad (msg T board \"text\")");
         log.messages.push_back({static_cast<int>(*t), static_cast<int>(*board), std::string(*text)});
     } else if (*tag == "server_param") {
@@ -213,12 +213,12 @@ std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, P
         return std::nullopt;
     } else {
         // Lines a newer server might add (e.g. team_graphic): skip, but they must be balanced.
-        SexpCursor whole(line);
-        if (!whole.skipItem() || !whole.atEnd()) return at(whole, "unbalanced brackets");
+        sexp::Cursor whole(line);
+        if (!whole.skipItem() || !whole.finished()) return at(whole, "unbalanced brackets");
         return std::nullopt;
     }
-    if (!c.expect(')')) return at(c, "expected ')' closing the line");
-    if (!c.atEnd()) return at(c, "unexpected text after the line");
+    if (!c.consume(')')) return at(c, "expected ')' closing the line");
+    if (!c.finished()) return at(c, "unexpected text after the line");
     return std::nullopt;
 }
 

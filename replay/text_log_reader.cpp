@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <charconv>
 
-#include "replay/sexp_cursor.h"
 #include "replay/text_log.h"
+#include "sim/sexp/cursor.h"
 
 namespace rc2d::replay {
 
@@ -39,15 +39,15 @@ const PlayerCycleCommands* TextLog::find(int time, int stoppage, std::string_vie
 namespace {
 
 // One command "(name args...)"; c is positioned after "(name".
-bool parseCommand(std::string_view name, SexpCursor& c, PlayerCycleCommands& out) {
+bool parseCommand(std::string_view name, sexp::Cursor& c, PlayerCycleCommands& out) {
     if (name == "dash") {
-        if (c.peek('(')) {  // bipedal (dash (l P D) (r P D))
+        if (c.next('(')) {  // bipedal (dash (l P D) (r P D))
             physics::BipedalDash bd;
-            while (c.expect('(')) {
-                const auto leg = c.word();
-                const auto p = c.number();
-                const auto d = c.number();
-                if (!leg || !p || !d || !c.expect(')')) return false;
+            while (c.consume('(')) {
+                const auto leg = c.tryWord();
+                const auto p = c.tryNumber();
+                const auto d = c.tryNumber();
+                if (!leg || !p || !d || !c.consume(')')) return false;
                 if (*leg == "l") bd.left = physics::Dash{*p, *d};
                 else if (*leg == "r") bd.right = physics::Dash{*p, *d};
                 else return false;
@@ -55,36 +55,36 @@ bool parseCommand(std::string_view name, SexpCursor& c, PlayerCycleCommands& out
             out.body.emplace_back(bd);
             return true;
         }
-        const auto p = c.number();
+        const auto p = c.tryNumber();
         if (!p) return false;
-        const auto d = c.number();
+        const auto d = c.tryNumber();
         out.body.emplace_back(physics::Dash{*p, d.value_or(0.0)});
         return true;
     }
     if (name == "turn") {
-        const auto m = c.number();
+        const auto m = c.tryNumber();
         if (!m) return false;
         out.body.emplace_back(physics::Turn{*m});
         return true;
     }
     if (name == "turn_neck") {
-        const auto m = c.number();
+        const auto m = c.tryNumber();
         if (!m) return false;
         out.turn_necks.push_back(*m);
         return true;
     }
     if (name == "kick") {
-        const auto p = c.number();
-        const auto d = c.number();
+        const auto p = c.tryNumber();
+        const auto d = c.tryNumber();
         if (!p || !d) return false;
         out.body.emplace_back(physics::Kick{*p, *d});
         return true;
     }
     if (name == "tackle") {
-        const auto a = c.number();
+        const auto a = c.tryNumber();
         if (!a) return false;
         bool foul = false;
-        if (const auto w = c.word()) {
+        if (const auto w = c.tryWord()) {
             if (*w == "on" || *w == "true") foul = true;
             else if (*w != "off" && *w != "false") return false;
         }
@@ -92,14 +92,14 @@ bool parseCommand(std::string_view name, SexpCursor& c, PlayerCycleCommands& out
         return true;
     }
     if (name == "catch") {
-        const auto d = c.number();
+        const auto d = c.tryNumber();
         if (!d) return false;
         out.body.emplace_back(physics::Catch{*d});
         return true;
     }
     if (name == "move") {
-        const auto x = c.number();
-        const auto y = c.number();
+        const auto x = c.tryNumber();
+        const auto y = c.tryNumber();
         if (!x || !y) return false;
         out.body.emplace_back(physics::Move{*x, *y});
         return true;
@@ -118,26 +118,26 @@ bool parseCommand(std::string_view name, SexpCursor& c, PlayerCycleCommands& out
 void parsePlayerMessage(std::string_view msg, PlayerCycleCommands& out) {
     std::string_view rest = msg;
     while (true) {
-        SexpCursor c(rest);
-        if (c.atEnd()) return;
-        if (!c.peek('(')) {
+        sexp::Cursor c(rest);
+        if (c.finished()) return;
+        if (!c.next('(')) {
             ++out.unparsed;  // garbage between commands: the server's parser rejects it too
             return;
         }
-        c.expect('(');
-        const auto name = c.word();
+        c.consume('(');
+        const auto name = c.tryWord();
         bool ok = name && parseCommand(*name, c, out);
         // Skip whatever is left of this command (arguments of ignored commands).
-        while (ok && !c.peek(')')) {
+        while (ok && !c.next(')')) {
             if (!c.skipItem()) ok = false;
         }
-        if (ok && c.expect(')')) {
+        if (ok && c.consume(')')) {
             rest = c.rest();
             continue;
         }
         ++out.unparsed;
         // Resynchronise after the balanced group the bad command started.
-        SexpCursor again(rest);
+        sexp::Cursor again(rest);
         if (!again.skipItem()) return;
         rest = again.rest();
     }

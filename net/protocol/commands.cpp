@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "net/protocol/text_cursor.h"
+#include "net/protocol/message_parsers.h"
 
 namespace rc2d::net {
 namespace {
@@ -97,25 +97,24 @@ bool isSayChar(char c) {
            c == '?' || c == '<' || c == '>' || c == '_' || c == ' ';
 }
 
-using detail::TextCursor;
 
-bool num(TextCursor& c, double& out, const char* what) {
+bool num(sexp::Cursor& c, double& out, const char* what) {
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view w = c.word();
     if (!isLexNumber(w)) return c.fail(at, std::string("expected a number (") + what + ")");
     // Values the lexer accepts but that overflow (1e400) are refused here: rc2d never sends
     // a non-finite value (the server would take it as +-inf).
-    if (!detail::parseDouble(w, out))
+    if (!sexp::parseDouble(w, out))
         return c.fail(at, std::string("number out of range (") + what + ")");
     return true;
 }
 
-bool lexInt(TextCursor& c, int& out, const char* what) {
+bool lexInt(sexp::Cursor& c, int& out, const char* what) {
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view w = c.word();
-    if (!isLexInt(w) || !detail::parseInt(w, out))
+    if (!isLexInt(w) || !sexp::parseInt(w, out))
         return c.fail(at, std::string("expected an integer (") + what + ")");
     return true;
 }
@@ -124,7 +123,7 @@ bool isTeamSide(std::string_view w) {
     return w == "our" || w == "opp" || w == "l" || w == "r" || w == "left" || w == "right";
 }
 
-bool parseDash(TextCursor& c, Command& out) {
+bool parseDash(sexp::Cursor& c, Command& out) {
     if (c.next('(')) {  // bipedal: (dash (l P D) (r P D)), either order, each leg at most once
         physics::BipedalDash b;
         while (c.next('(')) {
@@ -156,7 +155,7 @@ bool parseDash(TextCursor& c, Command& out) {
     return c.expect(')');
 }
 
-bool parseSay(TextCursor& c, Command& out, std::size_t open_pos) {
+bool parseSay(sexp::Cursor& c, Command& out, std::size_t open_pos) {
     // The lexer reads "(say " + say chars + ")" as one token (longest match, so it runs to the
     // last ')' reachable through allowed characters), or (say "MSG").
     const std::string_view t = c.text();
@@ -187,7 +186,7 @@ bool parseSay(TextCursor& c, Command& out, std::size_t open_pos) {
 }
 
 /// One command with the cursor before its '('.
-bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
+bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
     c.skipSpace();
     const std::size_t open = c.pos();
     if (!c.expect('(')) return false;
@@ -373,10 +372,6 @@ bool parseOne(TextCursor& c, Command& out, CommandGrammar grammar) {
 }
 
 /// The recorded error; a generic one at the cursor if a parser returned false without one.
-ParseError errorOf(const TextCursor& c) {
-    return c.error() ? *c.error() : ParseError{c.pos(), "malformed command"};
-}
-
 }  // namespace
 
 std::string formatNumber(double value) {
@@ -551,7 +546,7 @@ std::string serializeCommands(const physics::PlayerCommands& commands) {
 }
 
 ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGrammar grammar) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     std::vector<Command> out;
     c.skipSpace();
     if (c.atEnd()) {
@@ -559,7 +554,7 @@ ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGr
     }
     while (!c.atEnd()) {
         Command cmd;
-        if (!parseOne(c, cmd, grammar)) return errorOf(c);
+        if (!parseOne(c, cmd, grammar)) return detail::errorOf(c, "malformed command");
         out.push_back(std::move(cmd));
         c.skipSpace();
     }
@@ -567,9 +562,9 @@ ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGr
 }
 
 ParseResult<Command> parseCommand(std::string_view text, CommandGrammar grammar) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     Command cmd;
-    if (!parseOne(c, cmd, grammar) || !c.expectEnd()) return errorOf(c);
+    if (!parseOne(c, cmd, grammar) || !c.expectEnd()) return detail::errorOf(c, "malformed command");
     return cmd;
 }
 

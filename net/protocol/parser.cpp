@@ -4,7 +4,6 @@
 #include "net/protocol/parser.h"
 
 #include "net/protocol/message_parsers.h"
-#include "net/protocol/text_cursor.h"
 #include "sim/params/param_io.h"
 
 namespace rc2d::net {
@@ -19,18 +18,18 @@ std::optional<Side> sideWord(std::string_view w) {
 
 /// The raw text from the cursor up to the message's final ')' (which must close the message),
 /// trimmed. Nested groups and strings must be balanced.
-bool restOfMessage(TextCursor& c, std::string& out) {
+bool restOfMessage(sexp::Cursor& c, std::string& out) {
     c.skipSpace();
     const std::size_t start = c.pos();
     if (!c.skipGroup()) return false;  // the message's own '(' was consumed by the caller
     std::size_t end = c.pos() - 1;     // index of the closing ')'
     std::string_view raw = c.text().substr(start, end - start);
-    while (!raw.empty() && isSpaceChar(raw.back())) raw.remove_suffix(1);
+    while (!raw.empty() && sexp::isSpaceChar(raw.back())) raw.remove_suffix(1);
     out.assign(raw);
     return true;
 }
 
-bool parseInit(TextCursor& c, InitReply& m, bool reconnect) {
+bool parseInit(sexp::Cursor& c, InitReply& m, bool reconnect) {
     m.reconnect = reconnect;
     std::string_view w;
     if (!c.expectWord(w, "side 'l'/'r' or 'ok'")) return false;
@@ -56,7 +55,7 @@ bool parseInit(TextCursor& c, InitReply& m, bool reconnect) {
     return c.expect(')');
 }
 
-bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
+bool parseChangePlayerType(sexp::Cursor& c, ChangePlayerType& m) {
     const std::string_view w = c.peekWord();
     if (auto s = sideWord(w)) {  // (change_player_type l|r UNUM goalie)
         c.word();
@@ -75,7 +74,7 @@ bool parseChangePlayerType(TextCursor& c, ChangePlayerType& m) {
     return c.expect(')');
 }
 
-bool parseHear(TextCursor& c, Hear& m) {
+bool parseHear(sexp::Cursor& c, Hear& m) {
     if (!c.integer(m.time, "time")) return false;
     c.skipSpace();
     const std::size_t at = c.tokenPos();
@@ -121,7 +120,7 @@ bool parseHear(TextCursor& c, Hear& m) {
         return c.expect(')');
     }
     double dir = 0.0;
-    if (!parseDouble(w, dir)) return c.fail(at, "expected a sender or a direction");
+    if (!sexp::parseDouble(w, dir)) return c.fail(at, "expected a sender or a direction");
     m.dir_deg = dir;
     c.skipSpace();
     const std::size_t at2 = c.pos();
@@ -154,7 +153,7 @@ bool parseHear(TextCursor& c, Hear& m) {
 
 }  // namespace
 
-bool parseParamsMessage(TextCursor& c, std::string_view head, ServerMessage& out) {
+bool parseParamsMessage(sexp::Cursor& c, std::string_view head, ServerMessage& out) {
     params::ParamParseReport r;
     auto take = [&](auto& msg) {
         msg.key_count = r.key_count;
@@ -181,7 +180,7 @@ bool parseParamsMessage(TextCursor& c, std::string_view head, ServerMessage& out
     return true;
 }
 
-bool parseBody(TextCursor& c, std::string_view head, ServerMessage& out) {
+bool parseBody(sexp::Cursor& c, std::string_view head, ServerMessage& out) {
     if (head == "see") {
         out.emplace<See>();
         return parseSeeBody(c, std::get<See>(out));
@@ -232,46 +231,39 @@ bool parseBody(TextCursor& c, std::string_view head, ServerMessage& out) {
 
 }  // namespace detail
 
-namespace {
-/// The recorded error; a generic one at the cursor if a parser returned false without one.
-ParseError errorOf(const detail::TextCursor& c) {
-    return c.error() ? *c.error() : ParseError{c.pos(), "malformed message"};
-}
-}  // namespace
-
 ParseResult<ServerMessage> parseServerMessage(std::string_view text) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     ServerMessage out;
-    if (!c.expect('(')) return errorOf(c);
+    if (!c.expect('(')) return detail::errorOf(c, "malformed message");
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
     if (head.empty()) {
         c.fail(at, "expected a message head");
-        return errorOf(c);
+        return detail::errorOf(c, "malformed message");
     }
-    if (!detail::parseBody(c, head, out) || !c.expectEnd()) return errorOf(c);
+    if (!detail::parseBody(c, head, out) || !c.expectEnd()) return detail::errorOf(c, "malformed message");
     return out;
 }
 
 std::optional<ParseError> parseSeeInto(std::string_view text, See& out) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     out.landmarks.clear();
     out.players.clear();
     out.lines.clear();
     out.ball.reset();
     if (c.expect('(') && c.expectKeyword("see") && detail::parseSeeBody(c, out) && c.expectEnd())
         return std::nullopt;
-    return errorOf(c);
+    return detail::errorOf(c, "malformed message");
 }
 
 std::optional<ParseError> parseSenseBodyInto(std::string_view text, SenseBody& out) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     out = SenseBody{};
     if (c.expect('(') && c.expectKeyword("sense_body") && detail::parseSenseBodyBody(c, out) &&
         c.expectEnd())
         return std::nullopt;
-    return errorOf(c);
+    return detail::errorOf(c, "malformed message");
 }
 
 }  // namespace rc2d::net

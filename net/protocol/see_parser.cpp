@@ -30,7 +30,7 @@ bool isShortToken(std::string_view w) {
 }
 
 /// Parses the "(f c t)" / "(p "T" 3 goalie)" / "(B)" name group, with the '(' consumed.
-bool parseObjName(TextCursor& c, ObjName& n) {
+bool parseObjName(sexp::Cursor& c, ObjName& n) {
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view first = c.word();
@@ -96,7 +96,7 @@ bool parseObjName(TextCursor& c, ObjName& n) {
     return c.fail(at, "unknown object name");
 }
 
-bool assignCommon(TextCursor& c, std::size_t at, const double* v, int count, SeenCommon& o) {
+bool assignCommon(sexp::Cursor& c, std::size_t at, const double* v, int count, SeenCommon& o) {
     switch (count) {
         case 1: o.dir_deg = v[0]; return true;
         case 2: o.dist = v[0]; o.dir_deg = v[1]; return true;
@@ -111,7 +111,7 @@ bool assignCommon(TextCursor& c, std::size_t at, const double* v, int count, See
 }
 
 /// One "(NAME values...)" object of a see, with the outer '(' consumed.
-bool parseSeenObject(TextCursor& c, See& out) {
+bool parseSeenObject(sexp::Cursor& c, See& out) {
     ObjName n;
     if (!c.expect('(') || !parseObjName(c, n)) return false;
     std::array<double, 7> v{};
@@ -124,7 +124,7 @@ bool parseSeenObject(TextCursor& c, See& out) {
         const std::size_t at = c.tokenPos();
         const std::string_view w = c.word();
         double d = 0.0;
-        if (!w.empty() && parseDouble(w, d)) {
+        if (!w.empty() && sexp::parseDouble(w, d)) {
             if (tackle || kick || foul || card != Card::None)
                 return c.fail(at, "number after a state flag");
             if (count == 7) return c.fail(at, "too many values");
@@ -198,12 +198,12 @@ std::optional<Side> sideWord(std::string_view w) {
 }
 
 /// "(name value)" with '(' consumed and name already read: one int then ')'.
-bool intGroup(TextCursor& c, int& v, const char* what) {
+bool intGroup(sexp::Cursor& c, int& v, const char* what) {
     return c.integer(v, what) && c.expect(')');
 }
 
 /// Parses "(movable M) (expires X) (target D A) (count n))" of an arm group.
-bool parseArm(TextCursor& c, SenseBody::Arm& a) {
+bool parseArm(sexp::Cursor& c, SenseBody::Arm& a) {
     while (!c.next(')')) {
         if (!c.expect('(')) return false;
         const std::size_t at = c.tokenPos();
@@ -225,7 +225,7 @@ bool parseArm(TextCursor& c, SenseBody::Arm& a) {
     return c.expect(')');
 }
 
-bool parseViewMode(TextCursor& c, ViewQuality& q, ViewWidth& w) {
+bool parseViewMode(sexp::Cursor& c, ViewQuality& q, ViewWidth& w) {
     const std::size_t at = c.tokenPos();
     const std::string_view qs = c.word();
     if (qs == "high") q = ViewQuality::High;
@@ -243,7 +243,7 @@ bool parseViewMode(TextCursor& c, ViewQuality& q, ViewWidth& w) {
 
 }  // namespace
 
-bool parseSeeBody(TextCursor& c, See& out) {
+bool parseSeeBody(sexp::Cursor& c, See& out) {
     if (!c.integer(out.time, "time")) return false;
     while (!c.next(')')) {
         if (c.atEnd()) return c.fail("expected ')' but the message ended");
@@ -252,7 +252,7 @@ bool parseSeeBody(TextCursor& c, See& out) {
     return c.expect(')');
 }
 
-bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
+bool parseSenseBodyBody(sexp::Cursor& c, SenseBody& s) {
     if (!c.integer(s.time, "time")) return false;
     while (!c.next(')')) {
         if (!c.expect('(')) return false;
@@ -393,7 +393,7 @@ bool parseSenseBodyBody(TextCursor& c, SenseBody& s) {
     return c.expect(')');
 }
 
-bool parseFullstateBody(TextCursor& c, Fullstate& f) {
+bool parseFullstateBody(sexp::Cursor& c, Fullstate& f) {
     if (!c.integer(f.time, "time")) return false;
     while (!c.next(')')) {
         if (!c.expect('(')) return false;
@@ -429,7 +429,7 @@ bool parseFullstateBody(TextCursor& c, Fullstate& f) {
                 const std::size_t vat = c.tokenPos();
                 const std::string_view w = c.peekWord();
                 double d = 0.0;
-                if (!parseDouble(w, d)) break;  // state flags are handled below
+                if (!sexp::parseDouble(w, d)) break;  // state flags are handled below
                 if (n == 8) return c.fail(vat, "too many player values");
                 c.word();
                 v[n++] = d;

@@ -9,7 +9,6 @@
 
 #include "net/protocol/message_parsers.h"
 #include "net/protocol/parser.h"
-#include "net/protocol/text_cursor.h"
 
 namespace rc2d::net {
 
@@ -23,7 +22,7 @@ namespace detail {
 namespace {
 
 /// Values of a goal or flag object up to its ')' (positions only; not kept).
-bool skipNumbers(TextCursor& c) {
+bool skipNumbers(sexp::Cursor& c) {
     while (!c.next(')')) {
         double d = 0.0;
         if (!c.number(d, "object coordinate")) return false;
@@ -32,7 +31,7 @@ bool skipNumbers(TextCursor& c) {
 }
 
 /// ((p "TEAM" UNUM [goalie]) X Y VX VY BODY NECK [POINT] [t k f y r]) with "((p" consumed.
-bool parseGlobalPlayer(TextCursor& c, GlobalPlayer& p) {
+bool parseGlobalPlayer(sexp::Cursor& c, GlobalPlayer& p) {
     std::string_view team;
     if (!c.quoted(team)) return false;
     p.team.assign(team);
@@ -49,7 +48,7 @@ bool parseGlobalPlayer(TextCursor& c, GlobalPlayer& p) {
         const std::size_t at = c.tokenPos();
         const std::string_view w = c.word();
         double d = 0.0;
-        if (!w.empty() && parseDouble(w, d)) {
+        if (!w.empty() && sexp::parseDouble(w, d)) {
             if (flags) return c.fail(at, "number after a state flag");
             if (n == 7) return c.fail(at, "too many player values");
             v[static_cast<std::size_t>(n++)] = d;
@@ -76,7 +75,7 @@ bool parseGlobalPlayer(TextCursor& c, GlobalPlayer& p) {
 }
 
 /// The objects after the time, up to and including the message's ')'.
-bool parseSeeGlobalObjects(TextCursor& c, SeeGlobal& out) {
+bool parseSeeGlobalObjects(sexp::Cursor& c, SeeGlobal& out) {
     while (!c.next(')')) {
         if (c.atEnd()) return c.fail("expected ')' but the message ended");
         if (!c.expect('(') || !c.expect('(')) return false;
@@ -105,7 +104,7 @@ bool parseSeeGlobalObjects(TextCursor& c, SeeGlobal& out) {
 }
 
 /// From after "hear": (hear referee T MSG), (hear T SENDER "MSG"), (hear SENDER T MSG).
-bool parseTrainerHear(TextCursor& c, TrainerHear& h) {
+bool parseTrainerHear(sexp::Cursor& c, TrainerHear& h) {
     auto rest = [&](std::string& out) {
         c.skipSpace();
         if (c.peek() == '"') {
@@ -117,7 +116,7 @@ bool parseTrainerHear(TextCursor& c, TrainerHear& h) {
         const std::size_t start = c.pos();
         if (!c.skipGroup()) return false;  // runs to the message's own ')'
         std::string_view raw = c.text().substr(start, c.pos() - 1 - start);
-        while (!raw.empty() && isSpaceChar(raw.back())) raw.remove_suffix(1);
+        while (!raw.empty() && sexp::isSpaceChar(raw.back())) raw.remove_suffix(1);
         out.assign(raw);
         return true;
     };
@@ -133,7 +132,7 @@ bool parseTrainerHear(TextCursor& c, TrainerHear& h) {
         h.referee_message = parseRefereeMessage(msg);
         return c.expect(')');
     }
-    if (parseInt(first, t)) {
+    if (sexp::parseInt(first, t)) {
         c.word();
         h.time = t;
         c.skipSpace();
@@ -161,7 +160,7 @@ bool parseTrainerHear(TextCursor& c, TrainerHear& h) {
     return c.integer(h.time, "time") && rest(h.message);
 }
 
-bool parseTrainerBody(TextCursor& c, std::string_view head, TrainerMessage& out) {
+bool parseTrainerBody(sexp::Cursor& c, std::string_view head, TrainerMessage& out) {
     if (head == "see_global") {
         auto& g = out.emplace<SeeGlobal>();
         return c.integer(g.time, "time") && parseSeeGlobalObjects(c, g);
@@ -191,36 +190,32 @@ bool parseTrainerBody(TextCursor& c, std::string_view head, TrainerMessage& out)
     return c.fail(c.pos() - head.size(), "unknown trainer message head '" + std::string(head) + "'");
 }
 
-ParseError errorOf(const TextCursor& c) {
-    return c.error() ? *c.error() : ParseError{c.pos(), "malformed message"};
-}
-
 }  // namespace
 }  // namespace detail
 
 ParseResult<TrainerMessage> parseTrainerMessage(std::string_view text) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     TrainerMessage out;
-    if (!c.expect('(')) return detail::errorOf(c);
+    if (!c.expect('(')) return detail::errorOf(c, "malformed message");
     c.skipSpace();
     const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
     if (head.empty()) {
         c.fail(at, "expected a message head");
-        return detail::errorOf(c);
+        return detail::errorOf(c, "malformed message");
     }
-    if (!detail::parseTrainerBody(c, head, out) || !c.expectEnd()) return detail::errorOf(c);
+    if (!detail::parseTrainerBody(c, head, out) || !c.expectEnd()) return detail::errorOf(c, "malformed message");
     return out;
 }
 
 std::optional<ParseError> parseSeeGlobalInto(std::string_view text, SeeGlobal& out) {
-    detail::TextCursor c(detail::trimMessage(text));
+    sexp::Cursor c(sexp::trimMessage(text));
     out.players.clear();
     out.has_ball = false;
     if (c.expect('(') && c.expectKeyword("see_global") && c.integer(out.time, "time") &&
         detail::parseSeeGlobalObjects(c, out) && c.expectEnd())
         return std::nullopt;
-    return detail::errorOf(c);
+    return detail::errorOf(c, "malformed message");
 }
 
 }  // namespace rc2d::net

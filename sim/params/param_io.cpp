@@ -1,40 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "sim/params/param_io.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
-#include <system_error>
 #include <type_traits>
+
+#include "sim/sexp/cursor.h"
 
 namespace rc2d::params {
 namespace {
-
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; }
-
-/// Parses a number token completely; false if any character is left or it does not fit.
-bool toDouble(std::string_view s, double& out) {
-    if (s.empty()) return false;
-    const char* first = s.data();
-    if (*first == '+') ++first;  // from_chars rejects a leading '+'
-    const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), out);
-    return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
-}
-
-bool toInt(std::string_view s, int& out) {
-    if (s.empty()) return false;
-    const char* first = s.data();
-    if (*first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), out);
-    if (ec == std::errc() && ptr == s.data() + s.size()) return true;
-    // The server prints ints as ints, but accept an integral real ("300.0") too.
-    double d = 0.0;
-    if (toDouble(s, d) && d == std::floor(d) && std::fabs(d) < 2.0e9) {
-        out = static_cast<int>(d);
-        return true;
-    }
-    return false;
-}
 
 template <typename Struct>
 const ParamEntry<Struct>* findEntry(const std::vector<ParamEntry<Struct>>& table,
@@ -52,9 +25,9 @@ bool assign(const ParamEntry<Struct>& e, std::string_view value, Struct& out) {
         [&](auto member) -> bool {
             using T = std::remove_reference_t<decltype(out.*member)>;
             if constexpr (std::is_same_v<T, double>) {
-                return toDouble(value, out.*member);
+                return sexp::parseDouble(value, out.*member);
             } else if constexpr (std::is_same_v<T, int>) {
-                return toInt(value, out.*member);
+                return sexp::parseInt(value, out.*member);
             } else if constexpr (std::is_same_v<T, bool>) {
                 if (value == "1" || value == "true") { out.*member = true; return true; }
                 if (value == "0" || value == "false") { out.*member = false; return true; }
@@ -71,83 +44,66 @@ bool assign(const ParamEntry<Struct>& e, std::string_view value, Struct& out) {
         e.member);
 }
 
+ParamParseReport failure(std::size_t pos, std::string message) {
+    ParamParseReport r;
+    r.ok = false;
+    r.error_pos = pos;
+    r.error = std::move(message);
+    return r;
+}
+
 template <typename Struct>
-ParamParseReport parseBody(std::string_view text, std::size_t i,
+ParamParseReport parseBody(std::string_view text, std::size_t offset,
                            const std::vector<ParamEntry<Struct>>& table, Struct& out) {
     ParamParseReport r;
-    auto fail = [&](std::size_t pos, std::string msg) {
-        r.ok = false;
-        r.error_pos = pos;
-        r.error = std::move(msg);
-        return r;
-    };
-    const std::size_t n = text.size();
+    sexp::Cursor c(text);
+    c.setPos(offset);
     while (true) {
-        while (i < n && isSpace(text[i])) ++i;
-        if (i >= n) return fail(i, "expected '(' or ')' but the message ended");
-        if (text[i] == ')') { ++i; break; }
-        if (text[i] != '(') return fail(i, "expected '(' opening a (key value) group");
-        ++i;
-        while (i < n && isSpace(text[i])) ++i;
-        const std::size_t key_pos = i;
-        while (i < n && !isSpace(text[i]) && text[i] != '(' && text[i] != ')' && text[i] != '"')
-            ++i;
-        const std::string_view key = text.substr(key_pos, i - key_pos);
-        if (key.empty()) return fail(key_pos, "expected a parameter name");
-        while (i < n && isSpace(text[i])) ++i;
-        const std::size_t val_pos = i;
-        if (i < n && text[i] == '"') {
-            ++i;
-            while (i < n && text[i] != '"') ++i;
-            if (i >= n) return fail(val_pos, "unterminated string value");
-            ++i;
+        if (c.finished()) return failure(c.pos(), "expected '(' or ')' but the message ended");
+        if (c.consume(')')) break;
+        if (!c.consume('(')) return failure(c.pos(), "expected '(' opening a (key value) group");
+        const std::size_t key_pos = c.tokenPos();
+        const std::string_view key = c.word();
+        if (key.empty()) return failure(key_pos, "expected a parameter name");
+        // A string value keeps its quotes here: assign() strips them, the unknown list shows
+        // the value as it was written.
+        const std::size_t val_pos = c.tokenPos();
+        std::string_view value;
+        if (c.peek() == '"') {
+            std::string_view inner;
+            if (!c.quoted(inner)) return failure(val_pos, "unterminated string value");
+            value = text.substr(val_pos, c.pos() - val_pos);
         } else {
-            while (i < n && !isSpace(text[i]) && text[i] != '(' && text[i] != ')') ++i;
+            value = c.word();
         }
-        const std::string_view value = text.substr(val_pos, i - val_pos);
-        if (value.empty()) return fail(val_pos, "expected a value for '" + std::string(key) + "'");
-        while (i < n && isSpace(text[i])) ++i;
-        if (i >= n || text[i] != ')')
-            return fail(i, "expected ')' closing the group of '" + std::string(key) + "'");
-        ++i;
+        if (value.empty())
+            return failure(val_pos, "expected a value for '" + std::string(key) + "'");
+        if (!c.consume(')'))
+            return failure(c.pos(), "expected ')' closing the group of '" + std::string(key) + "'");
         ++r.key_count;
         if (const auto* e = findEntry(table, key)) {
             if (!assign(*e, value, out))
-                return fail(val_pos, "value '" + std::string(value) + "' does not fit '" +
-                                         std::string(key) + "'");
+                return failure(val_pos, "value '" + std::string(value) + "' does not fit '" +
+                                            std::string(key) + "'");
             r.known_keys.emplace_back(key);
         } else {
             r.unknown.push_back({std::string(key), std::string(value), key_pos});
         }
     }
-    while (i < n && isSpace(text[i])) ++i;
-    if (i != n) return fail(i, "unexpected text after the closing ')'");
+    if (!c.finished()) return failure(c.pos(), "unexpected text after the closing ')'");
     return r;
 }
 
 template <typename Struct>
 ParamParseReport parseMessage(std::string_view text, std::string_view head,
                               const std::vector<ParamEntry<Struct>>& table, Struct& out) {
-    std::size_t i = 0;
-    while (i < text.size() && isSpace(text[i])) ++i;
-    if (i >= text.size() || text[i] != '(') {
-        ParamParseReport r;
-        r.ok = false;
-        r.error_pos = i;
-        r.error = "expected '(' at the start";
-        return r;
-    }
-    ++i;
-    if (text.substr(i, head.size()) != head ||
-        (i + head.size() < text.size() && !isSpace(text[i + head.size()]) &&
-         text[i + head.size()] != '(')) {
-        ParamParseReport r;
-        r.ok = false;
-        r.error_pos = i;
-        r.error = "expected the head '" + std::string(head) + "'";
-        return r;
-    }
-    return parseBody(text, i + head.size(), table, out);
+    // A datagram's trailing NUL and newline are not part of the message.
+    const std::string_view t = sexp::trimMessage(text);
+    sexp::Cursor c(t);
+    if (!c.consume('(')) return failure(c.pos(), "expected '(' at the start");
+    const std::size_t head_pos = c.pos();
+    if (c.word() != head) return failure(head_pos, "expected the head '" + std::string(head) + "'");
+    return parseBody(t, c.pos(), table, out);
 }
 
 template <typename Struct>

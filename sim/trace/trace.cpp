@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/physics/formulas.h"
-#include "sim/trace/sexp.h"
+#include "sim/sexp/cursor.h"
 
 namespace rc2d::trace {
 
@@ -85,18 +85,38 @@ bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
     return true;
 }
 
-std::optional<double> numArg(const detail::Node& n, std::size_t i) {
-    if (i >= n.list.size() || n.list[i].is_list) return std::nullopt;
-    return detail::toNumber(n.list[i].atom);
+// The arguments of a flat command up to its ')': words only (a group is not an argument of a
+// flat command). False if the text ends first or a group comes.
+bool flatArgs(sexp::Cursor& c, std::vector<std::string_view>& args) {
+    while (!c.consume(')')) {
+        const auto w = c.tryWord();
+        if (!w) return false;
+        args.push_back(*w);
+    }
+    return true;
 }
 
-// One leg of the bipedal dash: (l P D) or (r P D).
-std::optional<physics::Dash> legArg(const detail::Node& n) {
-    if (!n.is_list || n.list.size() != 3) return std::nullopt;
-    const auto p = numArg(n, 1);
-    const auto d = numArg(n, 2);
-    if (!p || !d) return std::nullopt;
-    return physics::Dash{*p, *d};
+std::optional<double> numArg(const std::vector<std::string_view>& args, std::size_t i) {
+    double v = 0.0;
+    if (i >= args.size() || !sexp::parseDouble(args[i], v)) return std::nullopt;
+    return v;
+}
+
+// The legs of a bipedal dash, "(l P D) (r P D))", each at most once, up to the dash's ')'.
+std::optional<physics::BipedalDash> legsArg(sexp::Cursor& c) {
+    physics::BipedalDash bd;
+    while (!c.consume(')')) {
+        if (!c.consume('(')) return std::nullopt;
+        const auto leg = c.word();
+        double p = 0.0;
+        double d = 0.0;
+        if (!c.number(p, "leg power") || !c.number(d, "leg direction") || !c.consume(')'))
+            return std::nullopt;
+        if (leg == "l" && !bd.left) bd.left = physics::Dash{p, d};
+        else if (leg == "r" && !bd.right) bd.right = physics::Dash{p, d};
+        else return std::nullopt;
+    }
+    return bd;
 }
 
 }  // namespace
@@ -105,67 +125,64 @@ Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& te
     physics::PlayerCommands out;
     bool body_set = false;
     for (const auto& text : texts) {
-        const auto node = detail::parseSexp(text);
-        if (!node || !node->is_list || node->list.empty() || node->list[0].is_list) {
-            return Error{0, "unparsable command '" + text + "'"};
-        }
-        const std::string& head = node->list[0].atom;
-        const std::size_t argc = node->list.size() - 1;
-        std::optional<physics::BodyCommand> body;
+        sexp::Cursor c(text);
+        const std::string_view head = c.consume('(') ? c.word() : std::string_view{};
+        if (head.empty()) return Error{0, "unparsable command '" + text + "'"};
         auto bad = [&] { return Error{0, "bad arguments in '" + text + "'"}; };
+        std::optional<physics::BodyCommand> body;
+        std::vector<std::string_view> args;
+        const bool known = head == "turn_neck" || head == "dash" || head == "turn" ||
+                           head == "kick" || head == "tackle" || head == "catch" || head == "move";
+        if (!known) {
+            // say, change_view, pointto, ...: nothing the physics model acts on, but the text
+            // must still be one balanced command.
+            if (!c.skipGroup() || !c.finished()) return Error{0, "unparsable command '" + text + "'"};
+            continue;
+        }
+        if (head == "dash" && c.next('(')) {
+            const auto legs = legsArg(c);
+            if (!legs || !c.finished()) return bad();
+            body = *legs;
+        } else {
+            if (!flatArgs(c, args) || !c.finished()) return bad();
+        }
+        const std::size_t argc = args.size();
         if (head == "turn_neck") {
-            const auto m = numArg(*node, 1);
+            const auto m = numArg(args, 0);
             if (!m || argc != 1) return bad();
             if (!out.turn_neck_deg) out.turn_neck_deg = *m;
             continue;
         }
-        if (head == "dash") {
-            if (argc >= 1 && node->list[1].is_list) {
-                physics::BipedalDash bd;
-                for (std::size_t i = 1; i <= argc; ++i) {
-                    const auto& leg = node->list[i];
-                    const auto d = legArg(leg);
-                    if (!d || leg.list[0].atom.empty()) return bad();
-                    if (leg.list[0].atom == "l" && !bd.left) bd.left = d;
-                    else if (leg.list[0].atom == "r" && !bd.right) bd.right = d;
-                    else return bad();
-                }
-                body = bd;
-            } else {
-                const auto p = numArg(*node, 1);
-                const auto d = argc >= 2 ? numArg(*node, 2) : std::optional<double>(0.0);
-                if (!p || !d || argc > 2) return bad();
-                body = physics::Dash{*p, *d};
-            }
+        if (body) {
+            // the bipedal dash, read above
+        } else if (head == "dash") {
+            const auto p = numArg(args, 0);
+            const auto d = argc >= 2 ? numArg(args, 1) : std::optional<double>(0.0);
+            if (!p || !d || argc > 2) return bad();
+            body = physics::Dash{*p, *d};
         } else if (head == "turn") {
-            const auto m = numArg(*node, 1);
+            const auto m = numArg(args, 0);
             if (!m || argc != 1) return bad();
             body = physics::Turn{*m};
         } else if (head == "kick") {
-            const auto p = numArg(*node, 1);
-            const auto d = numArg(*node, 2);
+            const auto p = numArg(args, 0);
+            const auto d = numArg(args, 1);
             if (!p || !d || argc != 2) return bad();
             body = physics::Kick{*p, *d};
         } else if (head == "tackle") {
-            const auto d = numArg(*node, 1);
+            const auto d = numArg(args, 0);
             if (!d || argc < 1 || argc > 2) return bad();
-            bool foul = false;
-            if (argc == 2) {
-                const std::string& f = node->list[2].atom;
-                foul = (f == "on" || f == "true");
-            }
+            const bool foul = argc == 2 && (args[1] == "on" || args[1] == "true");
             body = physics::Tackle{*d, foul};
         } else if (head == "catch") {
-            const auto d = numArg(*node, 1);
+            const auto d = numArg(args, 0);
             if (!d || argc != 1) return bad();
             body = physics::Catch{*d};
-        } else if (head == "move") {
-            const auto x = numArg(*node, 1);
-            const auto y = numArg(*node, 2);
+        } else {  // move
+            const auto x = numArg(args, 0);
+            const auto y = numArg(args, 1);
             if (!x || !y || argc != 2) return bad();
             body = physics::Move{*x, *y};
-        } else {
-            continue;  // say, change_view, pointto, ...: nothing the physics model acts on
         }
         if (!body_set) {
             out.body = *body;

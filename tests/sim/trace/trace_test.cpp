@@ -36,6 +36,20 @@ TEST(TraceReader, CommandsFirstBodyCommandAndFirstTurnNeckWin) {
     EXPECT_TRUE(std::holds_alternative<Error>(parseCommands({"(kick 10)"})));
 }
 
+TEST(TraceReader, MalformedCommandsAreErrors) {
+    // Commands the model ignores are skipped, but only when they are one balanced command.
+    EXPECT_TRUE(std::holds_alternative<physics::PlayerCommands>(
+        parseCommands({"(say \"a)b\")", "(change_view wide high)"})));
+    for (const char* bad : {"", "dash 10", "(dash 10", "(dash 10) (turn 5)", "(turn x)",
+                            "(turn 1e400)", "(kick 10 (20))", "(dash (l 10 0) (l 20 0))",
+                            "(dash (x 10 0))", "(dash (l 10))", "(say \"a)", "(change_view (wide)",
+                            "(turn_neck 10 20)", "(tackle 10 on 3)", "(move 1)"}) {
+        const auto r = parseCommands({bad});
+        ASSERT_TRUE(std::holds_alternative<Error>(r)) << bad;
+        EXPECT_NE(std::get<Error>(r).message.find(bad), std::string::npos) << bad;
+    }
+}
+
 TEST(TraceReader, BadLineIsReportedWithItsNumber) {
     const std::string path = ::testing::TempDir() + "/rc2d_bad_trace.jsonl";
     {
