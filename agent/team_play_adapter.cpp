@@ -29,8 +29,6 @@ std::string defaultFormationPath() {
     return std::filesystem::exists(p) ? p.string() : std::string();
 }
 
-Side sideOf(net::Side s) { return s == net::Side::Left ? Side::Left : Side::Right; }
-
 // The type the server gives a player at the first kick-off when no coach substitutes
 // (Stadium::assignPlayerTypes, model §7): the goalie (unum 1 here) the lowest id, then the
 // others in unum order, each id used once (pt_max 1). The belief carries teammates' types from
@@ -70,8 +68,8 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
     TeamView v;
     v.model = &wm.model();
     v.time = wm.time();
-    v.side = sideOf(wm.side());
-    v.mode = parseGameMode(net::playModeName(wm.playMode()));
+    v.side = wm.side();
+    v.mode = gameModeOf(wm.playMode());
     // The belief is in the own frame; the view is in the world frame (decide() mirrors back).
     const auto& me = wm.self();
     v.self.unum = unum;

@@ -8,16 +8,17 @@
 #include <vector>
 
 #include "replay/line_source.h"
-#include "replay/play_mode.h"
 #include "sim/geom/vec2.h"
 #include "sim/params/player_params.h"
 #include "sim/params/player_type.h"
 #include "sim/params/server_params.h"
+#include "sim/physics/play_mode.h"
 #include "sim/physics/state.h"
 
 namespace rc2d::replay {
 
 using geom::Vec2;
+using physics::PlayMode;
 
 /// Player state bits of a show frame (rcssserver types.h PlayerState).
 namespace state_bits {

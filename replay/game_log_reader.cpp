@@ -169,9 +169,9 @@ std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, P
     if (*tag == "playmode") {
         const auto t = c.tryInteger();
         const auto m = c.tryWord();
-        const auto pm = m ? playModeFromString(*m) : std::nullopt;
-        if (!t || !pm) return at(c, "bad (playmode T mode)");
-        mode = *pm;
+        const PlayMode pm = m ? physics::playModeFromString(*m) : PlayMode::Unknown;
+        if (!t || pm == PlayMode::Unknown) return at(c, "bad (playmode T mode)");
+        mode = pm;
     } else if (*tag == "team") {
         const auto t = c.tryInteger();
         const auto l = c.tryWord();

@@ -1,117 +1,127 @@
 // SPDX-License-Identifier: MIT
-// Referee play-mode strings (rcssserver types.h, PlayModeString) mapped to the restart they
-// lead to.
-#include <array>
-#include <string>
-
+// The server's play modes (sim/physics/play_mode.h) mapped to the restart they lead to.
 #include "team/team_view.h"
 
 namespace rc2d::team {
 namespace {
 
-struct ModeName {
-    std::string_view stem;
-    PlayMode mode;
-    bool names_offender;  ///< the _l/_r suffix names the offending team, not the favoured one
-};
-
-// Longest stems first where one is a prefix of another (free_kick_fault_ before free_kick_).
-constexpr std::array kModes = {
-    ModeName{"kick_off_", PlayMode::KickOff, false},
-    ModeName{"kick_in_", PlayMode::KickIn, false},
-    ModeName{"free_kick_fault_", PlayMode::FreeKickFault, true},
-    ModeName{"free_kick_", PlayMode::FreeKick, false},
-    ModeName{"corner_kick_", PlayMode::CornerKick, false},
-    ModeName{"goal_kick_", PlayMode::GoalKick, false},
-    ModeName{"offside_", PlayMode::Offside, true},
-    ModeName{"penalty_kick_", PlayMode::PenaltyKick, false},
-    ModeName{"foul_charge_", PlayMode::FoulCharge, true},
-    ModeName{"foul_push_", PlayMode::FoulPush, true},
-    ModeName{"foul_multiple_attack_", PlayMode::FoulMultipleAttack, true},
-    ModeName{"foul_ballout_", PlayMode::FoulBallOut, true},
-    ModeName{"back_pass_", PlayMode::BackPass, true},
-    ModeName{"catch_fault_", PlayMode::CatchFault, true},
-    ModeName{"indirect_free_kick_", PlayMode::IndirectFreeKick, false},
-    ModeName{"penalty_setup_", PlayMode::PenaltySetup, false},
-    ModeName{"penalty_ready_", PlayMode::PenaltyReady, false},
-    ModeName{"penalty_taken_", PlayMode::PenaltyTaken, false},
-    ModeName{"penalty_miss_", PlayMode::PenaltyMiss, false},
-    ModeName{"penalty_score_", PlayMode::PenaltyScore, false},
-    ModeName{"illegal_defense_", PlayMode::IllegalDefense, true},
-};
-
 Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 
 }  // namespace
 
-GameMode parseGameMode(std::string_view msg) {
-    if (msg == "before_kick_off") return {PlayMode::BeforeKickOff, std::nullopt};
-    if (msg == "time_over") return {PlayMode::TimeOver, std::nullopt};
-    if (msg == "play_on") return {PlayMode::PlayOn, std::nullopt};
-    if (msg == "drop_ball") return {PlayMode::DropBall, std::nullopt};
-    if (msg == "first_half_over") return {PlayMode::FirstHalfOver, std::nullopt};
-    if (msg == "pause") return {PlayMode::Pause, std::nullopt};
-    if (msg == "human_judge") return {PlayMode::HumanJudge, std::nullopt};
-    // goal_l_N: the left team scored, the right team kicks off (Referee::awardGoal).
-    if (msg.starts_with("goal_l") && !msg.starts_with("goal_kick")) {
-        return {PlayMode::AfterGoal, Side::Right};
-    }
-    if (msg.starts_with("goal_r")) return {PlayMode::AfterGoal, Side::Left};
-    for (const ModeName& m : kModes) {
-        if (msg.size() == m.stem.size() + 1 && msg.starts_with(m.stem)) {
-            const char c = msg.back();
-            if (c != 'l' && c != 'r') break;
-            const Side named = c == 'l' ? Side::Left : Side::Right;
-            return {m.mode, m.names_offender ? other(named) : named};
-        }
-    }
-    return {PlayMode::Unknown, std::nullopt};
-}
-
-bool isPlayOn(PlayMode m) { return m == PlayMode::PlayOn || m == PlayMode::DropBall; }
-
-bool isPenaltyMode(PlayMode m) {
-    return m == PlayMode::PenaltySetup || m == PlayMode::PenaltyReady ||
-           m == PlayMode::PenaltyTaken || m == PlayMode::PenaltyMiss ||
-           m == PlayMode::PenaltyScore || m == PlayMode::PenaltyKick;
-}
-
-bool isSetPlay(PlayMode m) {
+GameMode gameModeOf(physics::PlayMode m) {
+    using P = physics::PlayMode;
+    // `favours`: the suffix names the team that takes the restart; `offence`: it names the
+    // offender and the other team takes it (placeBall(PM_OffSide_Left, RIGHT, ...)).
+    const auto favours = [](ModeKind k, Side s) { return GameMode{k, s}; };
+    const auto offence = [](ModeKind k, Side s) { return GameMode{k, other(s)}; };
+    constexpr Side L = Side::Left;
+    constexpr Side R = Side::Right;
     switch (m) {
-        case PlayMode::KickOff:
-        case PlayMode::KickIn:
-        case PlayMode::FreeKick:
-        case PlayMode::CornerKick:
-        case PlayMode::GoalKick:
-        case PlayMode::IndirectFreeKick:
-        case PlayMode::Offside:
-        case PlayMode::FoulCharge:
-        case PlayMode::FoulPush:
-        case PlayMode::FoulMultipleAttack:
-        case PlayMode::FoulBallOut:
-        case PlayMode::BackPass:
-        case PlayMode::FreeKickFault:
-        case PlayMode::CatchFault:
-        case PlayMode::IllegalDefense:
+        case P::BeforeKickOff: return {ModeKind::BeforeKickOff, std::nullopt};
+        case P::TimeOver: return {ModeKind::TimeOver, std::nullopt};
+        case P::PlayOn: return {ModeKind::PlayOn, std::nullopt};
+        case P::DropBall: return {ModeKind::DropBall, std::nullopt};
+        case P::FirstHalfOver: return {ModeKind::FirstHalfOver, std::nullopt};
+        case P::Pause: return {ModeKind::Pause, std::nullopt};
+        case P::HumanJudge: return {ModeKind::HumanJudge, std::nullopt};
+        // goal_l: the left team scored, the right team kicks off (Referee::awardGoal).
+        case P::AfterGoalL: return offence(ModeKind::AfterGoal, L);
+        case P::AfterGoalR: return offence(ModeKind::AfterGoal, R);
+        case P::KickOffL: return favours(ModeKind::KickOff, L);
+        case P::KickOffR: return favours(ModeKind::KickOff, R);
+        case P::KickInL: return favours(ModeKind::KickIn, L);
+        case P::KickInR: return favours(ModeKind::KickIn, R);
+        case P::FreeKickL: return favours(ModeKind::FreeKick, L);
+        case P::FreeKickR: return favours(ModeKind::FreeKick, R);
+        case P::CornerKickL: return favours(ModeKind::CornerKick, L);
+        case P::CornerKickR: return favours(ModeKind::CornerKick, R);
+        case P::GoalKickL: return favours(ModeKind::GoalKick, L);
+        case P::GoalKickR: return favours(ModeKind::GoalKick, R);
+        case P::PenaltyKickL: return favours(ModeKind::PenaltyKick, L);
+        case P::PenaltyKickR: return favours(ModeKind::PenaltyKick, R);
+        case P::IndFreeKickL: return favours(ModeKind::IndirectFreeKick, L);
+        case P::IndFreeKickR: return favours(ModeKind::IndirectFreeKick, R);
+        case P::PenaltySetupL: return favours(ModeKind::PenaltySetup, L);
+        case P::PenaltySetupR: return favours(ModeKind::PenaltySetup, R);
+        case P::PenaltyReadyL: return favours(ModeKind::PenaltyReady, L);
+        case P::PenaltyReadyR: return favours(ModeKind::PenaltyReady, R);
+        case P::PenaltyTakenL: return favours(ModeKind::PenaltyTaken, L);
+        case P::PenaltyTakenR: return favours(ModeKind::PenaltyTaken, R);
+        case P::PenaltyMissL: return favours(ModeKind::PenaltyMiss, L);
+        case P::PenaltyMissR: return favours(ModeKind::PenaltyMiss, R);
+        case P::PenaltyScoreL: return favours(ModeKind::PenaltyScore, L);
+        case P::PenaltyScoreR: return favours(ModeKind::PenaltyScore, R);
+        case P::OffsideL: return offence(ModeKind::Offside, L);
+        case P::OffsideR: return offence(ModeKind::Offside, R);
+        case P::FoulChargeL: return offence(ModeKind::FoulCharge, L);
+        case P::FoulChargeR: return offence(ModeKind::FoulCharge, R);
+        case P::FoulPushL: return offence(ModeKind::FoulPush, L);
+        case P::FoulPushR: return offence(ModeKind::FoulPush, R);
+        case P::FoulMultipleAttackL: return offence(ModeKind::FoulMultipleAttack, L);
+        case P::FoulMultipleAttackR: return offence(ModeKind::FoulMultipleAttack, R);
+        case P::FoulBallOutL: return offence(ModeKind::FoulBallOut, L);
+        case P::FoulBallOutR: return offence(ModeKind::FoulBallOut, R);
+        case P::BackPassL: return offence(ModeKind::BackPass, L);
+        case P::BackPassR: return offence(ModeKind::BackPass, R);
+        case P::FreeKickFaultL: return offence(ModeKind::FreeKickFault, L);
+        case P::FreeKickFaultR: return offence(ModeKind::FreeKickFault, R);
+        case P::CatchFaultL: return offence(ModeKind::CatchFault, L);
+        case P::CatchFaultR: return offence(ModeKind::CatchFault, R);
+        case P::IllegalDefenseL: return offence(ModeKind::IllegalDefense, L);
+        case P::IllegalDefenseR: return offence(ModeKind::IllegalDefense, R);
+        // Announced when the goalie catches; the mode itself becomes free_kick_l/r.
+        case P::GoalieCatchBallL:
+        case P::GoalieCatchBallR:
+        case P::Unknown: return {ModeKind::Unknown, std::nullopt};
+    }
+    return {ModeKind::Unknown, std::nullopt};
+}
+
+bool isPlayOn(ModeKind m) { return m == ModeKind::PlayOn || m == ModeKind::DropBall; }
+
+bool isPenaltyMode(ModeKind m) {
+    return m == ModeKind::PenaltySetup || m == ModeKind::PenaltyReady ||
+           m == ModeKind::PenaltyTaken || m == ModeKind::PenaltyMiss ||
+           m == ModeKind::PenaltyScore || m == ModeKind::PenaltyKick;
+}
+
+bool isSetPlay(ModeKind m) {
+    switch (m) {
+        case ModeKind::KickOff:
+        case ModeKind::KickIn:
+        case ModeKind::FreeKick:
+        case ModeKind::CornerKick:
+        case ModeKind::GoalKick:
+        case ModeKind::IndirectFreeKick:
+        case ModeKind::Offside:
+        case ModeKind::FoulCharge:
+        case ModeKind::FoulPush:
+        case ModeKind::FoulMultipleAttack:
+        case ModeKind::FoulBallOut:
+        case ModeKind::BackPass:
+        case ModeKind::FreeKickFault:
+        case ModeKind::CatchFault:
+        case ModeKind::IllegalDefense:
             return true;
         default:
             return false;
     }
 }
 
-bool kicksForbidden(PlayMode m) {
+bool kicksForbidden(ModeKind m) {
     // Player::kick: KICK_FAULT in these modes (model §5.1).
     switch (m) {
-        case PlayMode::BeforeKickOff:
-        case PlayMode::AfterGoal:
-        case PlayMode::Offside:
-        case PlayMode::IllegalDefense:
-        case PlayMode::FoulCharge:
-        case PlayMode::FoulPush:
-        case PlayMode::BackPass:
-        case PlayMode::FreeKickFault:
-        case PlayMode::CatchFault:
-        case PlayMode::TimeOver:
+        case ModeKind::BeforeKickOff:
+        case ModeKind::AfterGoal:
+        case ModeKind::Offside:
+        case ModeKind::IllegalDefense:
+        case ModeKind::FoulCharge:
+        case ModeKind::FoulPush:
+        case ModeKind::BackPass:
+        case ModeKind::FreeKickFault:
+        case ModeKind::CatchFault:
+        case ModeKind::TimeOver:
             return true;
         default:
             return false;

@@ -63,10 +63,10 @@ TeamAction goalieMove(const Cycle& c, Vec2 target, double tol, double power, boo
 
 TeamAction goalieDecision(const Cycle& c) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     const bool ours = ourRestart(c);
 
-    if (ours && m == PlayMode::GoalKick) {
+    if (ours && m == ModeKind::GoalKick) {
         if (!c.kickable) {
             const double tol = c.reach.reachRadius(moverOf(v.self)) * 0.6;
             auto cmd = goTo(c.model, v.self, v.ball.pos, tol, 100.0);
@@ -81,7 +81,7 @@ TeamAction goalieDecision(const Cycle& c) {
         a.intent = "setplay_kick";
         return a;
     }
-    if (ours && m == PlayMode::FreeKick && c.kickable && ballInOwnArea(v.ball.pos)) {
+    if (ours && m == ModeKind::FreeKick && c.kickable && ballInOwnArea(v.ball.pos)) {
         // We hold the ball after a catch: let the field players spread out, then play it.
         if (c.memory.mode_cycles < c.options.goalie_hold_cycles) {
             return {physics::NoCommand{}, "goalie_hold"};
@@ -92,7 +92,7 @@ TeamAction goalieDecision(const Cycle& c) {
         return a;
     }
     const Vec2 guard = goalieGuardPoint(v.ball.pos, goalHalfWidth(c));
-    if (!isPlayOn(m) && m != PlayMode::Unknown) {
+    if (!isPlayOn(m) && m != ModeKind::Unknown) {
         // Every other stopped mode: guard the goal.
         return goalieMove(c, guard, 0.5, dashPowerFor(c.model, v.self, Effort::Normal), false,
                           "goalie_guard");

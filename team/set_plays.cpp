@@ -17,8 +17,8 @@ namespace {
 // Our kick-off before kick-off: the left team starts halves 1, 3, ..., the right team the
 // others (Stadium::kickOff alternates sides each half).
 bool ourKickOffBeforeStart(const Cycle& c) {
-    const PlayMode m = c.v.mode.mode;
-    if (m == PlayMode::AfterGoal || m == PlayMode::KickOff) return ourRestart(c);
+    const ModeKind m = c.v.mode.mode;
+    if (m == ModeKind::AfterGoal || m == ModeKind::KickOff) return ourRestart(c);
     const int half = std::max(1, c.model.server.half_time * 10);
     const bool left_starts = (c.v.time / half) % 2 == 0;
     return left_starts == (c.v.side == Side::Left);
@@ -74,9 +74,9 @@ Vec2 circleSpot(int unum) {
 
 TeamAction kickOffDecision(const Cycle& c) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     const bool ours = ourKickOffBeforeStart(c);
-    if (m == PlayMode::KickOff) {
+    if (m == ModeKind::KickOff) {
         if (ours && takerUnum(c) == v.self.unum) return takeKick(c, 2);
         return faceBall(c);
     }
@@ -94,14 +94,14 @@ TeamAction kickOffDecision(const Cycle& c) {
 
 TeamAction setPlayDecision(const Cycle& c) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     if (ourRestart(c)) {
         // The goalie takes goal kicks and the free kick after its own catch.
-        const bool goalie_kick = m == PlayMode::GoalKick;
+        const bool goalie_kick = m == ModeKind::GoalKick;
         bool goalie_holds = false;
         for (const auto& p : v.teammates) {
             if (p.goalie && (p.pos - v.ball.pos).norm() < 2.0 && v.ball.pos.x < -36.0) {
-                goalie_holds = m == PlayMode::FreeKick;
+                goalie_holds = m == ModeKind::FreeKick;
             }
         }
         if (!goalie_kick && !goalie_holds && takerUnum(c) == v.self.unum) {
@@ -137,16 +137,16 @@ int penaltyTakerUnum(const TeamView& v) {
 
 TeamAction penaltyDecision(const Cycle& c) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     // Both teams use one goal (penalty_onfield_l|r); in our own frame it is at -52.5 when it
     // is the goal on our side.
     double goal_x = v.ball.pos.x < 0.0 ? -pitch::kHalfLength : pitch::kHalfLength;
     if (v.penalty_goal_side) goal_x = *v.penalty_goal_side == v.side ? -pitch::kHalfLength : pitch::kHalfLength;
     const bool ours = ourRestart(c);
-    const bool active = m == PlayMode::PenaltyReady || m == PlayMode::PenaltyTaken ||
-                        m == PlayMode::PenaltyKick;
+    const bool active = m == ModeKind::PenaltyReady || m == ModeKind::PenaltyTaken ||
+                        m == ModeKind::PenaltyKick;
     if (v.self.goalie) {
-        if (ours || m == PlayMode::PenaltyMiss || m == PlayMode::PenaltyScore) {
+        if (ours || m == ModeKind::PenaltyMiss || m == ModeKind::PenaltyScore) {
             // PenaltyRef::penalty_check_players: the kicking side's goalie stands outside the
             // penalty area width, off the pitch ends.
             const Vec2 spot{goal_x > 0 ? 51.8 : -51.8, 26.0};
@@ -166,7 +166,7 @@ TeamAction penaltyDecision(const Cycle& c) {
             o.goal_x = -goal_x;
             return {c.planner.clearance(v, o).command, "penalty_clear"};
         }
-        if (m == PlayMode::PenaltyTaken && c.race.self) return intercept(c);
+        if (m == ModeKind::PenaltyTaken && c.race.self) return intercept(c);
         const double sgn = goal_x > 0 ? 1.0 : -1.0;
         const Vec2 line{sgn * 51.5, std::clamp(v.ball.pos.y * 0.2, -3.0, 3.0)};
         return position(c, line, "penalty_goalie_line");
@@ -200,10 +200,10 @@ TeamAction penaltyDecision(const Cycle& c) {
                 }
                 return {c.planner.clearance(v, o).command, "penalty_kick"};
             }
-            if (m == PlayMode::PenaltyTaken || m == PlayMode::PenaltyReady) return intercept(c);
+            if (m == ModeKind::PenaltyTaken || m == ModeKind::PenaltyReady) return intercept(c);
         }
     }
-    if (ours && m == PlayMode::PenaltySetup) {
+    if (ours && m == ModeKind::PenaltySetup) {
         if (penaltyTakerUnum(v) == v.self.unum) {
             // Stand just behind the ball, facing the goal (within the 2 m the referee wants).
             const double sgn = goal_x > 0 ? 1.0 : -1.0;

@@ -118,7 +118,7 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         // A stop (referee, trainer) puts the ball somewhere new: a kick before it is not the
         // ball's last cause any more (an offline trainer's next placement moved the ball a
         // cycle after our kick, and the player let it go as if it had just kicked it).
-        if (v.mode.mode != PlayMode::PlayOn) mem.last_kick_time = -1000;
+        if (v.mode.mode != ModeKind::PlayOn) mem.last_kick_time = -1000;
     } else {
         ++mem.mode_cycles;
     }
@@ -159,7 +159,7 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
     {
         const int ours_t = std::min(c.race.self.value_or(99), c.race.best_mate.value_or(99));
         const int opp_t = c.race.best_opp.value_or(99);
-        if (isSetPlay(v.mode.mode) || v.mode.mode == PlayMode::KickOff) {
+        if (isSetPlay(v.mode.mode) || v.mode.mode == ModeKind::KickOff) {
             mem.situation = ourRestart(c) ? Situation::Attack : Situation::Defence;
         } else if (ours_t + 2 <= opp_t) {
             mem.situation = Situation::Attack;
@@ -193,7 +193,7 @@ void TeamBrain::trackStamina(TeamView& v) {
     const auto& sp = model_->server;
     const int half_len = std::max(1, sp.half_time * 10);
     const int half = v.time / half_len;
-    if (half != mem.half || v.mode.mode == PlayMode::BeforeKickOff) {
+    if (half != mem.half || v.mode.mode == ModeKind::BeforeKickOff) {
         mem.half = half;
         mem.capacity_used = 0.0;
     } else if (mem.last_stamina >= 0.0) {
@@ -213,9 +213,9 @@ void TeamBrain::trackStamina(TeamView& v) {
 
 TeamAction TeamBrain::decideMode(detail::Cycle& c) {
     const TeamView& v = c.v;
-    const PlayMode m = v.mode.mode;
-    if (m == PlayMode::TimeOver) return {physics::NoCommand{}, "time_over"};
-    if (m == PlayMode::BeforeKickOff || m == PlayMode::AfterGoal || m == PlayMode::KickOff) {
+    const ModeKind m = v.mode.mode;
+    if (m == ModeKind::TimeOver) return {physics::NoCommand{}, "time_over"};
+    if (m == ModeKind::BeforeKickOff || m == ModeKind::AfterGoal || m == ModeKind::KickOff) {
         return detail::kickOffDecision(c);
     }
     if (isPenaltyMode(m)) return detail::penaltyDecision(c);
@@ -265,18 +265,18 @@ ReachSummary computeRace(const TeamView& v, const ReachModel& reach, int exclude
 KickOptions kickOptions(const Cycle& c) {
     KickOptions o;
     o.offside_x = c.offside_x;
-    const PlayMode m = c.v.mode.mode;
+    const ModeKind m = c.v.mode.mode;
     const bool ours = ourRestart(c);
-    if (ours && (m == PlayMode::IndirectFreeKick || m == PlayMode::KickOff ||
-                 m == PlayMode::BackPass || m == PlayMode::FoulCharge ||
-                 m == PlayMode::FoulPush)) {
+    if (ours && (m == ModeKind::IndirectFreeKick || m == ModeKind::KickOff ||
+                 m == ModeKind::BackPass || m == ModeKind::FoulCharge ||
+                 m == ModeKind::FoulPush)) {
         o.allow_shoot = false;  // the ball must touch another player first
     }
-    if (ours && m == PlayMode::GoalKick) {
+    if (ours && m == ModeKind::GoalKick) {
         o.ball_must_leave_penalty_area = true;
         o.allow_shoot = false;
     }
-    if (ours && m == PlayMode::KickOff) o.offside_x = 0.0;
+    if (ours && m == ModeKind::KickOff) o.offside_x = 0.0;
     // A set-play taker who dribbles touches the ball twice (free_kick_fault).
     if (!isPlayOn(m)) o.allow_dribble = false;
     return o;
@@ -367,11 +367,11 @@ TeamAction playBall(const Cycle& c, const KickOptions& o) {
 
 Vec2 adjustedSlot(const Cycle& c, Vec2 slot) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     const bool ours = ourRestart(c);
     if (!v.self.goalie && slot.x > c.offside_x - 0.5 && slot.x > 0.0) slot.x = c.offside_x - 0.5;
-    if (!ours && (isSetPlay(m) || m == PlayMode::KickOff)) {
-        if (m == PlayMode::GoalKick && slot.x > 35.0 && std::abs(slot.y) < 21.0) slot.x = 35.0;
+    if (!ours && (isSetPlay(m) || m == ModeKind::KickOff)) {
+        if (m == ModeKind::GoalKick && slot.x > 35.0 && std::abs(slot.y) < 21.0) slot.x = 35.0;
         // offside_kick_margin (9.15) plus a safety metre.
         const double keep = c.model.server.offside_kick_margin + 1.0;
         const Vec2 d = slot - v.ball.pos;

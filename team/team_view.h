@@ -9,6 +9,7 @@
 #include "sim/geom/vec2.h"
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
+#include "sim/physics/play_mode.h"
 #include "sim/physics/state.h"
 
 namespace rc2d::team {
@@ -16,8 +17,9 @@ namespace rc2d::team {
 using geom::Vec2;
 using physics::Side;
 
-/// The referee's play modes (rcssserver types.h, the strings of §10.3), without the side.
-enum class PlayMode {
+/// What the team does in a play mode: physics::PlayMode without its side (gameModeOf pairs it
+/// with the team that takes the restart).
+enum class ModeKind {
     Unknown,
     BeforeKickOff,
     TimeOver,
@@ -55,25 +57,25 @@ enum class PlayMode {
 /// illegal_defense_l, ...) the server names the offender, so `favoured` is the other side; for
 /// goal_l the left team scored and the right team kicks off next.
 struct GameMode {
-    PlayMode mode = PlayMode::Unknown;
+    ModeKind mode = ModeKind::Unknown;
     std::optional<Side> favoured;  ///< none for before_kick_off, play_on, drop_ball, ...
     bool operator==(const GameMode&) const = default;
 };
 
-/// Parses a referee play-mode string ("kick_in_l", "goal_r_2", "play_on", ...). Unknown
-/// strings give PlayMode::Unknown (never an exception).
-GameMode parseGameMode(std::string_view referee_message);
+/// The restart a play mode leads to: its kind and the team that takes it (goalie_catch_ball_*
+/// and Unknown give ModeKind::Unknown).
+GameMode gameModeOf(physics::PlayMode mode);
 
 /// True when every player may move freely and kick (play_on, drop_ball).
-bool isPlayOn(PlayMode m);
+bool isPlayOn(ModeKind m);
 /// True in the penalty shoot-out modes.
-bool isPenaltyMode(PlayMode m);
+bool isPenaltyMode(ModeKind m);
 /// True in the stopped modes whose restart is a kick by `favoured` (kick-in, corner, free kick,
 /// goal kick, kick-off, indirect free kick, and the offence modes that turn into a free kick).
-bool isSetPlay(PlayMode m);
+bool isSetPlay(ModeKind m);
 /// True where the server rejects every kick (offside, foul, back_pass, free_kick_fault, ...
 /// waiting periods, before_kick_off, after_goal, time_over): the taker waits at the ball.
-bool kicksForbidden(PlayMode m);
+bool kicksForbidden(ModeKind m);
 
 /// What the team logic knows about one other player, in the server's world frame.
 struct PlayerView {
@@ -116,7 +118,7 @@ struct TeamView {
     const physics::Model* model = nullptr;  ///< never null when passed to decide()
     int time = 0;                           ///< server cycle
     Side side = Side::Left;                 ///< our side
-    GameMode mode{PlayMode::BeforeKickOff, std::nullopt};
+    GameMode mode{ModeKind::BeforeKickOff, std::nullopt};
     /// The goal the penalty shoot-out uses (penalty_onfield_l|r), when announced.
     std::optional<Side> penalty_goal_side;
     SelfView self;

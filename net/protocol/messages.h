@@ -16,6 +16,8 @@
 #include "sim/params/player_params.h"
 #include "sim/params/player_type.h"
 #include "sim/params/server_params.h"
+#include "sim/physics/play_mode.h"
+#include "sim/physics/state.h"
 
 namespace rc2d::net {
 
@@ -53,27 +55,11 @@ private:
 // ---------------------------------------------------------------------------------------------
 // Common enums
 
-enum class Side : std::uint8_t { Left, Right };
-
-/// Play modes in rcssserver's enum order (types.h PLAYMODE_STRINGS), plus the fullstate-only
-/// goalie_catch_ball_l/r names. Unknown = a name this table does not know.
-enum class PlayMode : std::uint8_t {
-    Unknown, BeforeKickOff, TimeOver, PlayOn, KickOffL, KickOffR, KickInL, KickInR, FreeKickL,
-    FreeKickR, CornerKickL, CornerKickR, GoalKickL, GoalKickR, AfterGoalL, AfterGoalR, DropBall,
-    OffsideL, OffsideR, PenaltyKickL, PenaltyKickR, FirstHalfOver, Pause, HumanJudge,
-    FoulChargeL, FoulChargeR, FoulPushL, FoulPushR, FoulMultipleAttackL, FoulMultipleAttackR,
-    FoulBallOutL, FoulBallOutR, BackPassL, BackPassR, FreeKickFaultL, FreeKickFaultR,
-    CatchFaultL, CatchFaultR, IndFreeKickL, IndFreeKickR, PenaltySetupL, PenaltySetupR,
-    PenaltyReadyL, PenaltyReadyR, PenaltyTakenL, PenaltyTakenR, PenaltyMissL, PenaltyMissR,
-    PenaltyScoreL, PenaltyScoreR, IllegalDefenseL, IllegalDefenseR, GoalieCatchBallL,
-    GoalieCatchBallR,
-};
-
-/// The PlayMode of a server play-mode string ("play_on", "goal_kick_l", "goal_l", ...);
-/// Unknown if none matches.
-PlayMode playModeFromString(std::string_view name);
-/// The server's string of a play mode ("" for Unknown).
-std::string_view playModeName(PlayMode mode);
+/// The simulator's Side and PlayMode (sim/physics): one enum each for every layer.
+using physics::Side;
+using physics::PlayMode;
+using physics::playModeFromString;
+using physics::playModeName;
 
 enum class ViewWidth : std::uint8_t { Narrow, Normal, Wide };
 enum class ViewQuality : std::uint8_t { High, Low };

@@ -6,47 +6,68 @@
 namespace rc2d::team {
 namespace {
 
+/// The game mode of a server play-mode name, through the one play-mode parser.
+GameMode named(std::string_view name) { return gameModeOf(physics::playModeFromString(name)); }
+
 TEST(GameMode, RestartModesFavourTheNamedSide) {
-    EXPECT_EQ(parseGameMode("kick_in_l"), (GameMode{PlayMode::KickIn, Side::Left}));
-    EXPECT_EQ(parseGameMode("corner_kick_r"), (GameMode{PlayMode::CornerKick, Side::Right}));
-    EXPECT_EQ(parseGameMode("free_kick_l"), (GameMode{PlayMode::FreeKick, Side::Left}));
-    EXPECT_EQ(parseGameMode("goal_kick_r"), (GameMode{PlayMode::GoalKick, Side::Right}));
-    EXPECT_EQ(parseGameMode("indirect_free_kick_l"),
-              (GameMode{PlayMode::IndirectFreeKick, Side::Left}));
-    EXPECT_EQ(parseGameMode("kick_off_r"), (GameMode{PlayMode::KickOff, Side::Right}));
-    EXPECT_EQ(parseGameMode("penalty_setup_l"), (GameMode{PlayMode::PenaltySetup, Side::Left}));
+    EXPECT_EQ(named("kick_in_l"), (GameMode{ModeKind::KickIn, Side::Left}));
+    EXPECT_EQ(named("corner_kick_r"), (GameMode{ModeKind::CornerKick, Side::Right}));
+    EXPECT_EQ(named("free_kick_l"), (GameMode{ModeKind::FreeKick, Side::Left}));
+    EXPECT_EQ(named("goal_kick_r"), (GameMode{ModeKind::GoalKick, Side::Right}));
+    EXPECT_EQ(named("indirect_free_kick_l"),
+              (GameMode{ModeKind::IndirectFreeKick, Side::Left}));
+    EXPECT_EQ(named("kick_off_r"), (GameMode{ModeKind::KickOff, Side::Right}));
+    EXPECT_EQ(named("penalty_setup_l"), (GameMode{ModeKind::PenaltySetup, Side::Left}));
 }
 
 TEST(GameMode, OffenceModesFavourTheOtherSide) {
     // rcssserver places the ball for the other team: placeBall(PM_OffSide_Left, RIGHT, ...),
     // placeBall(PM_Back_Pass_Left, RIGHT, ...), and FreeKickRef turns free_kick_fault_l into
     // free_kick_r.
-    EXPECT_EQ(parseGameMode("offside_l"), (GameMode{PlayMode::Offside, Side::Right}));
-    EXPECT_EQ(parseGameMode("back_pass_r"), (GameMode{PlayMode::BackPass, Side::Left}));
-    EXPECT_EQ(parseGameMode("free_kick_fault_l"), (GameMode{PlayMode::FreeKickFault, Side::Right}));
-    EXPECT_EQ(parseGameMode("catch_fault_r"), (GameMode{PlayMode::CatchFault, Side::Left}));
-    EXPECT_EQ(parseGameMode("foul_charge_l"), (GameMode{PlayMode::FoulCharge, Side::Right}));
+    EXPECT_EQ(named("offside_l"), (GameMode{ModeKind::Offside, Side::Right}));
+    EXPECT_EQ(named("back_pass_r"), (GameMode{ModeKind::BackPass, Side::Left}));
+    EXPECT_EQ(named("free_kick_fault_l"), (GameMode{ModeKind::FreeKickFault, Side::Right}));
+    EXPECT_EQ(named("catch_fault_r"), (GameMode{ModeKind::CatchFault, Side::Left}));
+    EXPECT_EQ(named("foul_charge_l"), (GameMode{ModeKind::FoulCharge, Side::Right}));
 }
 
 TEST(GameMode, GoalsAndPlainModes) {
-    EXPECT_EQ(parseGameMode("goal_l_1"), (GameMode{PlayMode::AfterGoal, Side::Right}));
-    EXPECT_EQ(parseGameMode("goal_r_3"), (GameMode{PlayMode::AfterGoal, Side::Left}));
-    EXPECT_EQ(parseGameMode("play_on").mode, PlayMode::PlayOn);
-    EXPECT_EQ(parseGameMode("before_kick_off").mode, PlayMode::BeforeKickOff);
-    EXPECT_EQ(parseGameMode("time_over").mode, PlayMode::TimeOver);
-    EXPECT_EQ(parseGameMode("nonsense").mode, PlayMode::Unknown);
-    EXPECT_EQ(parseGameMode("kick_in_x").mode, PlayMode::Unknown);
-    EXPECT_EQ(parseGameMode("").mode, PlayMode::Unknown);
+    EXPECT_EQ(named("goal_l"), (GameMode{ModeKind::AfterGoal, Side::Right}));
+    EXPECT_EQ(named("goal_r"), (GameMode{ModeKind::AfterGoal, Side::Left}));
+    EXPECT_EQ(named("play_on").mode, ModeKind::PlayOn);
+    EXPECT_EQ(named("before_kick_off").mode, ModeKind::BeforeKickOff);
+    EXPECT_EQ(named("time_over").mode, ModeKind::TimeOver);
+    EXPECT_EQ(named("nonsense").mode, ModeKind::Unknown);
+    EXPECT_EQ(named("kick_in_x").mode, ModeKind::Unknown);
+    EXPECT_EQ(named("").mode, ModeKind::Unknown);
+}
+
+TEST(GameMode, EveryPlayModeHasItsKindAndTheTeamThatTakesIt) {
+    using P = physics::PlayMode;
+    EXPECT_EQ(gameModeOf(P::AfterGoalL), (GameMode{ModeKind::AfterGoal, Side::Right}));
+    EXPECT_EQ(gameModeOf(P::IndFreeKickR), (GameMode{ModeKind::IndirectFreeKick, Side::Right}));
+    EXPECT_EQ(gameModeOf(P::IllegalDefenseR), (GameMode{ModeKind::IllegalDefense, Side::Left}));
+    EXPECT_EQ(gameModeOf(P::GoalieCatchBallL).mode, ModeKind::Unknown);
+    EXPECT_EQ(gameModeOf(P::Unknown), (GameMode{ModeKind::Unknown, std::nullopt}));
+    // Every sided mode but goalie_catch_ball names a team; the sideless ones name none.
+    for (int i = 1; i <= static_cast<int>(P::IllegalDefenseR); ++i) {
+        const auto m = static_cast<P>(i);
+        const std::string_view name = physics::playModeName(m);
+        const bool sided = name.ends_with("_l") || name.ends_with("_r");
+        const GameMode g = gameModeOf(m);
+        EXPECT_NE(g.mode, ModeKind::Unknown) << name;
+        EXPECT_EQ(g.favoured.has_value(), sided) << name;
+    }
 }
 
 TEST(GameMode, KickFaultModesMatchPlayerKick) {
-    EXPECT_TRUE(kicksForbidden(PlayMode::Offside));
-    EXPECT_TRUE(kicksForbidden(PlayMode::BackPass));
-    EXPECT_TRUE(kicksForbidden(PlayMode::AfterGoal));
-    EXPECT_FALSE(kicksForbidden(PlayMode::KickIn));
-    EXPECT_FALSE(kicksForbidden(PlayMode::PlayOn));
-    EXPECT_TRUE(isSetPlay(PlayMode::CornerKick));
-    EXPECT_FALSE(isSetPlay(PlayMode::PlayOn));
+    EXPECT_TRUE(kicksForbidden(ModeKind::Offside));
+    EXPECT_TRUE(kicksForbidden(ModeKind::BackPass));
+    EXPECT_TRUE(kicksForbidden(ModeKind::AfterGoal));
+    EXPECT_FALSE(kicksForbidden(ModeKind::KickIn));
+    EXPECT_FALSE(kicksForbidden(ModeKind::PlayOn));
+    EXPECT_TRUE(isSetPlay(ModeKind::CornerKick));
+    EXPECT_FALSE(isSetPlay(ModeKind::PlayOn));
 }
 
 }  // namespace

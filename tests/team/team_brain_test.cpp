@@ -53,7 +53,7 @@ TEST(TeamBrain, BeforeKickOffMovesToTheKickOffSpotOnBothSides) {
         v.time = 0;
         v.side = side;
         if (side == Side::Right) v.self.pos = {12.0, -37.0};
-        v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+        v.mode = {ModeKind::BeforeKickOff, std::nullopt};
         const auto a = brain.decide(v);
         ASSERT_TRUE(is<physics::Move>(a));
         // (move) is in the own-side frame for both teams (the server mirrors the right team).
@@ -68,7 +68,7 @@ TEST(TeamBrain, TheTeamWithoutKickOffStaysOutOfTheCentreCircle) {
     v.time = 0;
     v.side = Side::Right;  // the left team kicks off the first half
     v.self.pos = {30.0, -37.0};
-    v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+    v.mode = {ModeKind::BeforeKickOff, std::nullopt};
     const auto a = brain.decide(v);
     ASSERT_TRUE(is<physics::Move>(a));
     const auto mv = std::get<physics::Move>(a.body);
@@ -80,7 +80,7 @@ TEST(TeamBrain, OurKickOffIsTakenWithinAFewCycles) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
     auto v = playOnView(m, 10, {-0.4, 0.0}, {0.0, 0.0});
-    v.mode = {PlayMode::KickOff, Side::Left};
+    v.mode = {ModeKind::KickOff, Side::Left};
     v.teammates.push_back(player(9, {-2.0, -18.0}));
     v.teammates.push_back(player(7, {-10.0, -12.0}));
     v.opponents.push_back(player(10, {9.6, 0.0}));
@@ -109,7 +109,7 @@ TEST(TeamBrain, TheirSetPlayKeepsTheDistance) {
     const Vec2 slot = f.position(2, ball);
     ASSERT_LT((slot - ball).norm(), 9.15);
     auto v = playOnView(m, 2, slot, ball);
-    v.mode = {PlayMode::FreeKick, Side::Right};
+    v.mode = {ModeKind::FreeKick, Side::Right};
     v.self.body_rad = (slot - ball).angleRad();
     const auto a = brain.decide(v);
     ASSERT_TRUE(is<physics::Dash>(a)) << a.intent;
@@ -125,7 +125,7 @@ TEST(TeamBrain, OurRestartIsTakenAndNeverStalls) {
     // Corner kick: the nearest player goes to the ball, waits for the others, then kicks.
     auto brain = makeBrain(m);
     auto v = playOnView(m, 9, {45.0, -30.0}, {51.5, -33.0});
-    v.mode = {PlayMode::CornerKick, Side::Left};
+    v.mode = {ModeKind::CornerKick, Side::Left};
     v.teammates.push_back(player(10, {40.0, 0.0}));
     v.teammates.push_back(player(11, {38.0, 10.0}));
     v.opponents.push_back(player(1, {51.0, 0.0}, true));
@@ -158,7 +158,7 @@ TEST(TeamBrain, OffsideWaitingPeriodGoesToTheBallButDoesNotKick) {
     auto brain = makeBrain(m);
     // offside_r: they were offside; kicks fail for 30 cycles, then free_kick_l.
     auto v = playOnView(m, 3, {-30.0, 0.0}, {-30.4, 0.0});
-    v.mode = parseGameMode("offside_r");
+    v.mode = gameModeOf(physics::PlayMode::OffsideR);
     for (int i = 0; i < 30; ++i) {
         const auto a = brain.decide(v);
         EXPECT_FALSE(is<physics::Kick>(a)) << i;
@@ -170,14 +170,14 @@ TEST(TeamBrain, TakerDoesNotTouchTheBallTwice) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
     auto v = playOnView(m, 3, {-30.0, 0.0}, {-30.4, 0.0});
-    v.mode = {PlayMode::FreeKick, Side::Left};
+    v.mode = {ModeKind::FreeKick, Side::Left};
     v.teammates.push_back(player(6, {-15.0, 5.0}));
     for (int i = 0; i < 20; ++i) {
         ++v.time;
         if (is<physics::Kick>(brain.decide(v))) break;
     }
     // Play on: the ball rolls slowly, nobody else touched it; we are still the closest.
-    v.mode = {PlayMode::PlayOn, std::nullopt};
+    v.mode = {ModeKind::PlayOn, std::nullopt};
     v.ball.pos = {-28.5, 0.0};
     v.ball.vel = {0.3, 0.0};
     v.ball.age = 1;
@@ -198,9 +198,9 @@ TEST(TeamBrain, AKickBeforeAStopIsForgottenWhenPlayResumes) {
         v.opponents.push_back(player(1, {51.0, -3.0}, true));
         ASSERT_EQ(brain.decide(v).intent, "shoot");
         if (stop) {
-            v.mode = {PlayMode::BeforeKickOff, std::nullopt};
+            v.mode = {ModeKind::BeforeKickOff, std::nullopt};
             brain.decide(v);  // time stands still while the trainer places
-            v.mode = {PlayMode::PlayOn, std::nullopt};
+            v.mode = {ModeKind::PlayOn, std::nullopt};
         }
         ++v.time;
         v.opponents.clear();
@@ -256,7 +256,7 @@ TEST(TeamBrain, GoalieHoldsThenKicksAfterACatch) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
     auto v = playOnView(m, 1, {-48.0, 0.0}, {-47.6, 0.0});
-    v.mode = {PlayMode::FreeKick, Side::Left};
+    v.mode = {ModeKind::FreeKick, Side::Left};
     v.teammates.push_back(player(2, {-30.0, -20.0}));
     int kicked_at = -1;
     for (int i = 0; i < 40 && kicked_at < 0; ++i) {
@@ -301,7 +301,7 @@ TEST(TeamBrain, PenaltyShootOutRoles) {
     // Our penalty at the right goal (world), we are left: the taker goes to the ball,
     // the others into the centre circle, our goalie aside.
     auto v = playOnView(m, 9, {5.0, 0.0}, {41.5, 0.0});
-    v.mode = {PlayMode::PenaltySetup, Side::Left};
+    v.mode = {ModeKind::PenaltySetup, Side::Left};
     v.penalty_goal_side = Side::Right;
     v.teammates.push_back(player(10, {0.0, 2.0}));
     auto taker = makeBrain(m);
@@ -313,7 +313,7 @@ TEST(TeamBrain, PenaltyShootOutRoles) {
     auto other = makeBrain(m);
     EXPECT_EQ(other.decide(w).intent, "penalty_circle");
     // Ready, at the ball: a kick (shot or dribble), never a wait.
-    v.mode = {PlayMode::PenaltyReady, Side::Left};
+    v.mode = {ModeKind::PenaltyReady, Side::Left};
     v.self.pos = {41.0, 0.0};
     v.opponents.push_back(player(1, {52.0, 0.0}, true));
     auto t2 = makeBrain(m);

@@ -35,7 +35,7 @@ inline TeamView playOnView(const physics::Model& m, int unum, Vec2 self_pos, Vec
     v.model = &m;
     v.time = 100;
     v.side = Side::Left;
-    v.mode = {PlayMode::PlayOn, std::nullopt};
+    v.mode = {ModeKind::PlayOn, std::nullopt};
     v.self.unum = unum;
     v.self.pos = self_pos;
     v.self.goalie = unum == 1;

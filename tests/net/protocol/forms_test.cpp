@@ -80,10 +80,6 @@ TEST(Forms, RefereeMessages) {
         EXPECT_EQ(h.referee->card, c.card) << c.text;
         EXPECT_EQ(h.referee->text, c.text);
     }
-    for (int i = 1; i <= 53; ++i) {
-        const auto m = static_cast<PlayMode>(i);
-        EXPECT_EQ(playModeFromString(playModeName(m)), m) << i;
-    }
 }
 
 TEST(Forms, ConnectionReplies) {
