@@ -7,6 +7,7 @@
 #include <charconv>
 
 #include "replay/text_log.h"
+#include "sim/physics/command_parser.h"
 #include "sim/sexp/cursor.h"
 
 namespace rc2d::replay {
@@ -38,79 +39,26 @@ const PlayerCycleCommands* TextLog::find(int time, int stoppage, std::string_vie
 
 namespace {
 
-// One command "(name args...)"; c is positioned after "(name".
+// One command, the cursor after "(name": the model's commands through the one command parser
+// (sim/physics/command_parser.h), which also reads their ')'; done is noted; any other
+// command is skipped whole. False if the command is malformed.
 bool parseCommand(std::string_view name, sexp::Cursor& c, PlayerCycleCommands& out) {
-    if (name == "dash") {
-        if (c.next('(')) {  // bipedal (dash (l P D) (r P D))
-            physics::BipedalDash bd;
-            while (c.consume('(')) {
-                const auto leg = c.tryWord();
-                const auto p = c.tryNumber();
-                const auto d = c.tryNumber();
-                if (!leg || !p || !d || !c.consume(')')) return false;
-                if (*leg == "l") bd.left = physics::Dash{*p, *d};
-                else if (*leg == "r") bd.right = physics::Dash{*p, *d};
-                else return false;
-            }
-            out.body.emplace_back(bd);
-            return true;
+    if (physics::isModelCommandHead(name)) {
+        physics::ModelCommand m;
+        if (!physics::readModelCommand(c, name, m)) return false;
+        if (const auto body = physics::bodyCommandOf(m)) {
+            out.body.push_back(*body);
+        } else {
+            out.turn_necks.push_back(std::get<physics::TurnNeck>(m).moment_deg);
         }
-        const auto p = c.tryNumber();
-        if (!p) return false;
-        const auto d = c.tryNumber();
-        out.body.emplace_back(physics::Dash{*p, d.value_or(0.0)});
         return true;
     }
-    if (name == "turn") {
-        const auto m = c.tryNumber();
-        if (!m) return false;
-        out.body.emplace_back(physics::Turn{*m});
-        return true;
+    if (name == "done") out.done = true;
+    // Commands without physical effect (say, change_view, attentionto, ear, pointto, ...).
+    while (!c.next(')')) {
+        if (!c.skipItem()) return false;
     }
-    if (name == "turn_neck") {
-        const auto m = c.tryNumber();
-        if (!m) return false;
-        out.turn_necks.push_back(*m);
-        return true;
-    }
-    if (name == "kick") {
-        const auto p = c.tryNumber();
-        const auto d = c.tryNumber();
-        if (!p || !d) return false;
-        out.body.emplace_back(physics::Kick{*p, *d});
-        return true;
-    }
-    if (name == "tackle") {
-        const auto a = c.tryNumber();
-        if (!a) return false;
-        bool foul = false;
-        if (const auto w = c.tryWord()) {
-            if (*w == "on" || *w == "true") foul = true;
-            else if (*w != "off" && *w != "false") return false;
-        }
-        out.body.emplace_back(physics::Tackle{*a, foul});
-        return true;
-    }
-    if (name == "catch") {
-        const auto d = c.tryNumber();
-        if (!d) return false;
-        out.body.emplace_back(physics::Catch{*d});
-        return true;
-    }
-    if (name == "move") {
-        const auto x = c.tryNumber();
-        const auto y = c.tryNumber();
-        if (!x || !y) return false;
-        out.body.emplace_back(physics::Move{*x, *y});
-        return true;
-    }
-    if (name == "done") {
-        out.done = true;
-        return true;
-    }
-    // Commands without physical effect (say, change_view, attentionto, ear, pointto, ...):
-    // their arguments are skipped below.
-    return true;
+    return c.consume(')');
 }
 
 }  // namespace
@@ -126,12 +74,7 @@ void parsePlayerMessage(std::string_view msg, PlayerCycleCommands& out) {
         }
         c.consume('(');
         const auto name = c.tryWord();
-        bool ok = name && parseCommand(*name, c, out);
-        // Skip whatever is left of this command (arguments of ignored commands).
-        while (ok && !c.next(')')) {
-            if (!c.skipItem()) ok = false;
-        }
-        if (ok && c.consume(')')) {
+        if (name && parseCommand(*name, c, out)) {
             rest = c.rest();
             continue;
         }

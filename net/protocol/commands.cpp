@@ -9,9 +9,13 @@
 #include <cstdlib>
 
 #include "net/protocol/message_parsers.h"
+#include "sim/physics/command_parser.h"
 
 namespace rc2d::net {
 namespace {
+
+using physics::readCommandInt;
+using physics::readCommandNumber;
 
 template <class... Ts>
 struct Overloaded : Ts... {
@@ -50,37 +54,6 @@ void appendLeg(std::string& out, char leg, const physics::Dash& d) {
 
 // --- Command parsing helpers ------------------------------------------------------------------
 
-bool digits(std::string_view s, std::size_t& i) {
-    const std::size_t start = i;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
-    return i > start;
-}
-
-/// The lexer's number patterns: INT [+-]?[0-9]+, REAL [+-]?[0-9]*\.[0-9]+, EXP (REAL|INT)[eE]INT.
-bool isLexNumber(std::string_view s) {
-    std::size_t i = 0;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    const bool int_part = digits(s, i);
-    if (i < s.size() && s[i] == '.') {
-        ++i;
-        if (!digits(s, i)) return false;
-    } else if (!int_part) {
-        return false;
-    }
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        if (!digits(s, i)) return false;
-    }
-    return i == s.size();
-}
-
-bool isLexInt(std::string_view s) {
-    std::size_t i = 0;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    return digits(s, i) && i == s.size();
-}
-
 bool isLexStr(std::string_view s) {
     if (s.empty() || s.size() > 8192) return false;
     for (char c : s) {
@@ -98,61 +71,8 @@ bool isSayChar(char c) {
 }
 
 
-bool num(sexp::Cursor& c, double& out, const char* what) {
-    c.skipSpace();
-    const std::size_t at = c.tokenPos();
-    const std::string_view w = c.word();
-    if (!isLexNumber(w)) return c.fail(at, std::string("expected a number (") + what + ")");
-    // Values the lexer accepts but that overflow (1e400) are refused here: rc2d never sends
-    // a non-finite value (the server would take it as +-inf).
-    if (!sexp::parseDouble(w, out))
-        return c.fail(at, std::string("number out of range (") + what + ")");
-    return true;
-}
-
-bool lexInt(sexp::Cursor& c, int& out, const char* what) {
-    c.skipSpace();
-    const std::size_t at = c.tokenPos();
-    const std::string_view w = c.word();
-    if (!isLexInt(w) || !sexp::parseInt(w, out))
-        return c.fail(at, std::string("expected an integer (") + what + ")");
-    return true;
-}
-
 bool isTeamSide(std::string_view w) {
     return w == "our" || w == "opp" || w == "l" || w == "r" || w == "left" || w == "right";
-}
-
-bool parseDash(sexp::Cursor& c, Command& out) {
-    if (c.next('(')) {  // bipedal: (dash (l P D) (r P D)), either order, each leg at most once
-        physics::BipedalDash b;
-        while (c.next('(')) {
-            c.expect('(');
-            c.skipSpace();
-            const std::size_t at = c.tokenPos();
-            const std::string_view leg = c.word();
-            physics::Dash d;
-            if (!num(c, d.power, "leg power") || !num(c, d.dir_deg, "leg direction") ||
-                !c.expect(')'))
-                return false;
-            if (leg == "l" || leg == "left") {
-                if (b.left) return c.fail(at, "left leg given twice");
-                b.left = d;
-            } else if (leg == "r" || leg == "right") {
-                if (b.right) return c.fail(at, "right leg given twice");
-                b.right = d;
-            } else {
-                return c.fail(at, "expected leg l or r");
-            }
-        }
-        out = b;
-        return c.expect(')');
-    }
-    physics::Dash d;
-    if (!num(c, d.power, "dash power")) return false;
-    if (!c.next(')') && !num(c, d.dir_deg, "dash direction")) return false;
-    out = d;
-    return c.expect(')');
 }
 
 bool parseSay(sexp::Cursor& c, Command& out, std::size_t open_pos) {
@@ -192,11 +112,6 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
     if (!c.expect('(')) return false;
     const std::size_t at = c.tokenPos();
     const std::string_view head = c.word();
-    auto one = [&](auto cmd, double* a, const char* what) {
-        if (!num(c, *a, what) || !c.expect(')')) return false;
-        out = cmd;
-        return true;
-    };
     const bool player = grammar == CommandGrammar::Player;
     if (!player) {
         if (head == "init") {
@@ -214,7 +129,7 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
                 if (g == "version") {
                     double v = 0;
                     const std::size_t vat = c.tokenPos();
-                    if (!num(c, v, "version")) return false;
+                    if (!readCommandNumber(c, v, "version")) return false;
                     if (v < 1.0 || v > 1000.0) return c.fail(vat, "version out of range");
                     if (!c.expect(')')) return false;
                     m.version = static_cast<int>(v);
@@ -233,53 +148,29 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
             std::string_view team;
             if (!c.expectWord(team, "team name")) return false;
             m.team.assign(team);
-            if (!lexInt(c, m.unum, "uniform number")) return false;
+            if (!readCommandInt(c, m.unum, "uniform number")) return false;
             out = m;
             return c.expect(')');
         }
         return c.fail(at, "only init or reconnect is accepted on the init port");
     }
-    if (head == "dash") return parseDash(c, out);
-    if (head == "turn") {
-        physics::Turn m;
-        return one(m, &m.moment_deg, "turn moment") && (out = physics::Turn{m.moment_deg}, true);
+    if (physics::isModelCommandHead(head)) {
+        physics::ModelCommand m;
+        if (!physics::readModelCommand(c, head, m)) return false;
+        out = std::visit([](const auto& x) -> Command { return x; }, m);
+        return true;
     }
-    if (head == "turn_neck") {
-        TurnNeck m;
-        return one(m, &m.moment_deg, "neck moment") && (out = TurnNeck{m.moment_deg}, true);
-    }
-    if (head == "catch") {
-        physics::Catch m;
-        return one(m, &m.dir_deg, "catch direction") && (out = physics::Catch{m.dir_deg}, true);
-    }
-    if (head == "kick" || head == "move" || head == "change_focus" || head == "pointto") {
+    if (head == "change_focus" || head == "pointto") {
         double a = 0, b = 0;
         if (head == "pointto" && c.peekWord() == "off") {
             c.word();
             out = PointToOff{};
             return c.expect(')');
         }
-        if (!num(c, a, "first argument") || !num(c, b, "second argument") || !c.expect(')'))
-            return false;
-        if (head == "kick") out = physics::Kick{a, b};
-        else if (head == "move") out = physics::Move{a, b};
-        else if (head == "change_focus") out = ChangeFocus{a, b};
+        if (!physics::readNumberPair(c, a, b)) return false;
+        if (head == "change_focus") out = ChangeFocus{a, b};
         else out = PointTo{a, b};
         return true;
-    }
-    if (head == "tackle") {
-        physics::Tackle m;
-        if (!num(c, m.dir_deg, "tackle direction")) return false;
-        if (!c.next(')')) {
-            c.skipSpace();
-            const std::size_t bat = c.tokenPos();
-            const std::string_view w = c.word();
-            if (w == "on" || w == "true") m.foul = true;
-            else if (w == "off" || w == "false") m.foul = false;
-            else return c.fail(bat, "expected on/off/true/false");
-        }
-        out = m;
-        return c.expect(')');
     }
     if (head == "say") return parseSay(c, out, open);
     if (head == "change_view") {
@@ -314,7 +205,7 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
             return c.fail(tat, "expected a team");
         AttentionTo m;
         m.team.assign(w);
-        if (!lexInt(c, m.unum, "uniform number")) return false;
+        if (!readCommandInt(c, m.unum, "uniform number")) return false;
         out = m;
         return c.expect(')');
     }
@@ -345,14 +236,15 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
     }
     if (head == "compression") {
         Compression m;
-        if (!lexInt(c, m.level, "compression level")) return false;
+        if (!readCommandInt(c, m.level, "compression level")) return false;
         out = m;
         return c.expect(')');
     }
     if (head == "clang") {
         ClangVersion m;
-        if (!c.expect('(') || !c.expectKeyword("ver") || !lexInt(c, m.min, "clang min") ||
-            !lexInt(c, m.max, "clang max") || !c.expect(')'))
+        if (!c.expect('(') || !c.expectKeyword("ver") ||
+            !readCommandInt(c, m.min, "clang min") || !readCommandInt(c, m.max, "clang max") ||
+            !c.expect(')'))
             return false;
         out = m;
         return c.expect(')');
@@ -371,7 +263,6 @@ bool parseOne(sexp::Cursor& c, Command& out, CommandGrammar grammar) {
                                    : "unknown command '" + std::string(head) + "'");
 }
 
-/// The recorded error; a generic one at the cursor if a parser returned false without one.
 }  // namespace
 
 std::string formatNumber(double value) {

@@ -17,11 +17,8 @@
 
 namespace rc2d::net {
 
-/// (turn_neck M), M in degrees relative to the current neck.
-struct TurnNeck {
-    double moment_deg = 0.0;
-    bool operator==(const TurnNeck&) const = default;
-};
+/// (turn_neck M), M in degrees relative to the current neck (the model's value object).
+using physics::TurnNeck;
 /// (change_view W) or (change_view W Q).
 struct ChangeView {
     ViewWidth width = ViewWidth::Normal;

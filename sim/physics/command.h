@@ -48,6 +48,12 @@ struct Move {
     bool operator==(const Move&) const = default;
 };
 
+/// (turn_neck M), M in degrees relative to the current neck; its own slot, not a body command.
+struct TurnNeck {
+    double moment_deg = 0.0;
+    bool operator==(const TurnNeck&) const = default;
+};
+
 using BodyCommand = std::variant<NoCommand, Dash, BipedalDash, Turn, Kick, Tackle, Catch, Move>;
 
 /// Everything one player sends in one cycle that the physics model acts on.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sim/physics/command_parser.h"
 #include "sim/physics/formulas.h"
 #include "sim/sexp/cursor.h"
 
@@ -85,40 +86,6 @@ bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
     return true;
 }
 
-// The arguments of a flat command up to its ')': words only (a group is not an argument of a
-// flat command). False if the text ends first or a group comes.
-bool flatArgs(sexp::Cursor& c, std::vector<std::string_view>& args) {
-    while (!c.consume(')')) {
-        const auto w = c.tryWord();
-        if (!w) return false;
-        args.push_back(*w);
-    }
-    return true;
-}
-
-std::optional<double> numArg(const std::vector<std::string_view>& args, std::size_t i) {
-    double v = 0.0;
-    if (i >= args.size() || !sexp::parseDouble(args[i], v)) return std::nullopt;
-    return v;
-}
-
-// The legs of a bipedal dash, "(l P D) (r P D))", each at most once, up to the dash's ')'.
-std::optional<physics::BipedalDash> legsArg(sexp::Cursor& c) {
-    physics::BipedalDash bd;
-    while (!c.consume(')')) {
-        if (!c.consume('(')) return std::nullopt;
-        const auto leg = c.word();
-        double p = 0.0;
-        double d = 0.0;
-        if (!c.number(p, "leg power") || !c.number(d, "leg direction") || !c.consume(')'))
-            return std::nullopt;
-        if (leg == "l" && !bd.left) bd.left = physics::Dash{p, d};
-        else if (leg == "r" && !bd.right) bd.right = physics::Dash{p, d};
-        else return std::nullopt;
-    }
-    return bd;
-}
-
 }  // namespace
 
 Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& texts) {
@@ -128,61 +95,22 @@ Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& te
         sexp::Cursor c(text);
         const std::string_view head = c.consume('(') ? c.word() : std::string_view{};
         if (head.empty()) return Error{0, "unparsable command '" + text + "'"};
-        auto bad = [&] { return Error{0, "bad arguments in '" + text + "'"}; };
-        std::optional<physics::BodyCommand> body;
-        std::vector<std::string_view> args;
-        const bool known = head == "turn_neck" || head == "dash" || head == "turn" ||
-                           head == "kick" || head == "tackle" || head == "catch" || head == "move";
-        if (!known) {
+        if (!physics::isModelCommandHead(head)) {
             // say, change_view, pointto, ...: nothing the physics model acts on, but the text
             // must still be one balanced command.
-            if (!c.skipGroup() || !c.finished()) return Error{0, "unparsable command '" + text + "'"};
+            if (!c.skipGroup() || !c.expectEnd()) return Error{0, "unparsable command '" + text + "'"};
             continue;
         }
-        if (head == "dash" && c.next('(')) {
-            const auto legs = legsArg(c);
-            if (!legs || !c.finished()) return bad();
-            body = *legs;
-        } else {
-            if (!flatArgs(c, args) || !c.finished()) return bad();
+        physics::ModelCommand m;
+        if (!physics::readModelCommand(c, head, m) || !c.expectEnd()) {
+            const auto& e = c.error();
+            return Error{0, "bad arguments in '" + text + "'" +
+                                (e ? ": " + e->message + " at byte " + std::to_string(e->pos) : "")};
         }
-        const std::size_t argc = args.size();
-        if (head == "turn_neck") {
-            const auto m = numArg(args, 0);
-            if (!m || argc != 1) return bad();
-            if (!out.turn_neck_deg) out.turn_neck_deg = *m;
+        const auto body = physics::bodyCommandOf(m);
+        if (!body) {
+            if (!out.turn_neck_deg) out.turn_neck_deg = std::get<physics::TurnNeck>(m).moment_deg;
             continue;
-        }
-        if (body) {
-            // the bipedal dash, read above
-        } else if (head == "dash") {
-            const auto p = numArg(args, 0);
-            const auto d = argc >= 2 ? numArg(args, 1) : std::optional<double>(0.0);
-            if (!p || !d || argc > 2) return bad();
-            body = physics::Dash{*p, *d};
-        } else if (head == "turn") {
-            const auto m = numArg(args, 0);
-            if (!m || argc != 1) return bad();
-            body = physics::Turn{*m};
-        } else if (head == "kick") {
-            const auto p = numArg(args, 0);
-            const auto d = numArg(args, 1);
-            if (!p || !d || argc != 2) return bad();
-            body = physics::Kick{*p, *d};
-        } else if (head == "tackle") {
-            const auto d = numArg(args, 0);
-            if (!d || argc < 1 || argc > 2) return bad();
-            const bool foul = argc == 2 && (args[1] == "on" || args[1] == "true");
-            body = physics::Tackle{*d, foul};
-        } else if (head == "catch") {
-            const auto d = numArg(args, 0);
-            if (!d || argc != 1) return bad();
-            body = physics::Catch{*d};
-        } else {  // move
-            const auto x = numArg(args, 0);
-            const auto y = numArg(args, 1);
-            if (!x || !y || argc != 2) return bad();
-            body = physics::Move{*x, *y};
         }
         if (!body_set) {
             out.body = *body;
