@@ -5,12 +5,12 @@
 #include "sim/physics/step.h"
 
 #include <array>
-#include <cassert>
 #include <cstdint>
 #include <vector>
 #include <type_traits>
 #include <variant>
 
+#include "sim/check/assert.h"
 #include "sim/physics/formulas.h"
 #include "sim/physics/internal.h"
 
@@ -81,8 +81,8 @@ void storedLegs(const Model& model, const PlayerCommands& cmd, Legs src, LegDash
 
 StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> players,
                 std::span<const PlayerCommands> commands, Rng& rng, StepInput input) {
-    assert(commands.size() == players.size());
-    assert(!model.types.empty() && "build the Model with withDefaultType/withTypes");
+    RC2D_ASSERT(commands.size() == players.size(), "one PlayerCommands per player");
+    RC2D_ASSERT(!model.types.empty(), "build the Model with withDefaultType/withTypes");
     StepEvents ev;
     StepMode mode = input.mode;
     const Vec2 prev_ball = input.prev_ball_pos.value_or(ball.pos);
