@@ -63,10 +63,10 @@ TeamAction goalieMove(const Cycle& c, Vec2 target, double tol, double power, boo
 
 TeamAction goalieDecision(const Cycle& c) {
     const auto& v = c.v;
-    const PlayMode m = v.mode.mode;
+    const ModeKind m = v.mode.mode;
     const bool ours = ourRestart(c);
 
-    if (ours && m == PlayMode::GoalKick) {
+    if (ours && m == ModeKind::GoalKick) {
         // After our kick the mode lasts until the ball leaves the penalty area: back to the
         // goal, not after the ball (matches: the goalie ran after its own goal kick).
         const bool kicked = c.memory.setplay_kick_time >= c.memory.mode_start_time &&
@@ -90,7 +90,7 @@ TeamAction goalieDecision(const Cycle& c) {
         a.intent = "setplay_kick";
         return a;
     }
-    if (ours && m == PlayMode::FreeKick && c.kickable && ballInOwnArea(v.ball.pos)) {
+    if (ours && m == ModeKind::FreeKick && c.kickable && ballInOwnArea(v.ball.pos)) {
         // We hold the ball after a catch: let the field players spread out, then play it.
         if (c.memory.mode_cycles < c.options.goalie_hold_cycles) {
             return {physics::NoCommand{}, "goalie_hold"};
@@ -101,7 +101,7 @@ TeamAction goalieDecision(const Cycle& c) {
         return a;
     }
     const Vec2 guard = goalieGuardPoint(v.ball.pos, goalHalfWidth(c));
-    if (!isPlayOn(m) && m != PlayMode::Unknown) {
+    if (!isPlayOn(m) && m != ModeKind::Unknown) {
         // Every other stopped mode: guard the goal.
         return goalieMove(c, guard, 0.5, dashPowerFor(c.model, v.self, Effort::Normal), false,
                           "goalie_guard");

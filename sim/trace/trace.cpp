@@ -6,8 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sim/physics/command_parser.h"
 #include "sim/physics/formulas.h"
-#include "sim/trace/sexp.h"
+#include "sim/sexp/cursor.h"
 
 namespace rc2d::trace {
 
@@ -85,87 +86,31 @@ bool readPlayer(const json& p, ObservedPlayer& o, std::string& err) {
     return true;
 }
 
-std::optional<double> numArg(const detail::Node& n, std::size_t i) {
-    if (i >= n.list.size() || n.list[i].is_list) return std::nullopt;
-    return detail::toNumber(n.list[i].atom);
-}
-
-// One leg of the bipedal dash: (l P D) or (r P D).
-std::optional<physics::Dash> legArg(const detail::Node& n) {
-    if (!n.is_list || n.list.size() != 3) return std::nullopt;
-    const auto p = numArg(n, 1);
-    const auto d = numArg(n, 2);
-    if (!p || !d) return std::nullopt;
-    return physics::Dash{*p, *d};
-}
-
 }  // namespace
 
 Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& texts) {
     physics::PlayerCommands out;
     bool body_set = false;
     for (const auto& text : texts) {
-        const auto node = detail::parseSexp(text);
-        if (!node || !node->is_list || node->list.empty() || node->list[0].is_list) {
-            return Error{0, "unparsable command '" + text + "'"};
-        }
-        const std::string& head = node->list[0].atom;
-        const std::size_t argc = node->list.size() - 1;
-        std::optional<physics::BodyCommand> body;
-        auto bad = [&] { return Error{0, "bad arguments in '" + text + "'"}; };
-        if (head == "turn_neck") {
-            const auto m = numArg(*node, 1);
-            if (!m || argc != 1) return bad();
-            if (!out.turn_neck_deg) out.turn_neck_deg = *m;
+        sexp::Cursor c(text);
+        const std::string_view head = c.consume('(') ? c.word() : std::string_view{};
+        if (head.empty()) return Error{0, "unparsable command '" + text + "'"};
+        if (!physics::isModelCommandHead(head)) {
+            // say, change_view, pointto, ...: nothing the physics model acts on, but the text
+            // must still be one balanced command.
+            if (!c.skipGroup() || !c.expectEnd()) return Error{0, "unparsable command '" + text + "'"};
             continue;
         }
-        if (head == "dash") {
-            if (argc >= 1 && node->list[1].is_list) {
-                physics::BipedalDash bd;
-                for (std::size_t i = 1; i <= argc; ++i) {
-                    const auto& leg = node->list[i];
-                    const auto d = legArg(leg);
-                    if (!d || leg.list[0].atom.empty()) return bad();
-                    if (leg.list[0].atom == "l" && !bd.left) bd.left = d;
-                    else if (leg.list[0].atom == "r" && !bd.right) bd.right = d;
-                    else return bad();
-                }
-                body = bd;
-            } else {
-                const auto p = numArg(*node, 1);
-                const auto d = argc >= 2 ? numArg(*node, 2) : std::optional<double>(0.0);
-                if (!p || !d || argc > 2) return bad();
-                body = physics::Dash{*p, *d};
-            }
-        } else if (head == "turn") {
-            const auto m = numArg(*node, 1);
-            if (!m || argc != 1) return bad();
-            body = physics::Turn{*m};
-        } else if (head == "kick") {
-            const auto p = numArg(*node, 1);
-            const auto d = numArg(*node, 2);
-            if (!p || !d || argc != 2) return bad();
-            body = physics::Kick{*p, *d};
-        } else if (head == "tackle") {
-            const auto d = numArg(*node, 1);
-            if (!d || argc < 1 || argc > 2) return bad();
-            bool foul = false;
-            if (argc == 2) {
-                const std::string& f = node->list[2].atom;
-                foul = (f == "on" || f == "true");
-            }
-            body = physics::Tackle{*d, foul};
-        } else if (head == "catch") {
-            const auto d = numArg(*node, 1);
-            if (!d || argc != 1) return bad();
-            body = physics::Catch{*d};
-        } else if (head == "move") {
-            const auto x = numArg(*node, 1);
-            const auto y = numArg(*node, 2);
-            if (!x || !y || argc != 2) return bad();
-            body = physics::Move{*x, *y};
-        } else {
-            continue;  // say, change_view, pointto, ...: nothing the physics model acts on
+        physics::ModelCommand m;
+        if (!physics::readModelCommand(c, head, m) || !c.expectEnd()) {
+            const auto& e = c.error();
+            return Error{0, "bad arguments in '" + text + "'" +
+                                (e ? ": " + e->message + " at byte " + std::to_string(e->pos) : "")};
+        }
+        const auto body = physics::bodyCommandOf(m);
+        if (!body) {
+            if (!out.turn_neck_deg) out.turn_neck_deg = std::get<physics::TurnNeck>(m).moment_deg;
+            continue;
         }
         if (!body_set) {
             out.body = *body;
