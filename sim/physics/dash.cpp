@@ -54,45 +54,72 @@ Vec2 legAccel(const Model& model, const PlayerState& p, const LegDash& leg, doub
 
 }  // namespace
 
-DashEffect dashEffect(const Model& model, const PlayerState& p, const LegDash& left,
-                      const LegDash& right) {
-    DashEffect e;
-    if (!left.active && !right.active) return e;
-    e.counted = true;
-    const LegDash idle{};
-    const LegDash& l = left.active ? left : idle;
-    const LegDash& r = right.active ? right : idle;
+namespace detail {
+
+DashShares dashShares(const Model& model, const PlayerState& p, const LegDash& l, const LegDash& r) {
+    DashShares s;
     // Stamina need per leg: half the power forward, twice |power| backwards (both legs at P
     // cost P in total).
-    double need_l = l.power < 0.0 ? -l.power : l.power * 0.5;
-    double need_r = r.power < 0.0 ? -r.power : r.power * 0.5;
-    double total = need_l + need_r;
-    if (total < 1.0e-5) return e;
+    s.need_l = l.power < 0.0 ? -l.power : l.power * 0.5;
+    s.need_r = r.power < 0.0 ? -r.power : r.power * 0.5;
+    s.total = s.need_l + s.need_r;
+    if (s.total < 1.0e-5) return s;
+    s.any = true;
     const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
-    total = std::min(total, p.stamina + type.extra_stamina);
+    s.total = std::min(s.total, p.stamina + type.extra_stamina);
+    return s;
+}
+
+LegAccels legAccels(const Model& model, const PlayerState& p, const LegDash& l, const LegDash& r,
+                    const DashShares& shares) {
     // The server's split reuses the already-scaled left share in the right leg's denominator,
     // so with too little stamina the right leg gets more than its share (fact sheet Q3).
-    need_l = total * need_l / (need_l + need_r);
-    need_r = total * need_r / (need_l + need_r);
+    double need_l = shares.need_l;
+    double need_r = shares.need_r;
+    need_l = shares.total * need_l / (need_l + need_r);
+    need_r = shares.total * need_r / (need_l + need_r);
     // A normal (dash P D) fills both legs alike; when the shares are also bit-identical the
     // two accelerations are too, so one evaluation and omega = 0 give the same doubles.
-    const bool same = l.power == r.power && l.dir_deg == r.dir_deg && need_l == need_r;
-    const Vec2 acc_l = legAccel(model, p, l, need_l);
-    const Vec2 acc_r = same ? acc_l : legAccel(model, p, r, need_r);
-    const Vec2 vel_l = p.vel + acc_l;
-    const Vec2 vel_r = p.vel + acc_r;
+    LegAccels a;
+    a.same = l.power == r.power && l.dir_deg == r.dir_deg && need_l == need_r;
+    a.left = legAccel(model, p, l, need_l);
+    a.right = a.same ? a.left : legAccel(model, p, r, need_r);
+    return a;
+}
+
+DashEffect dashOf(const Model& model, const PlayerState& p, bool left_active, const DashShares& shares,
+                  const LegAccels& acc) {
+    DashEffect e;
+    e.counted = true;
+    if (!shares.any) return e;
+    const Vec2 vel_l = p.vel + acc.left;
+    const Vec2 vel_r = p.vel + acc.right;
     const Vec2 mean = (vel_r + vel_l) / 2.0;
     e.accel = mean - p.vel;
     // Only the left leg is tested for the rotation (the source checks it twice).
-    if (left.active) {
+    if (left_active) {
         e.rotates = true;
-        if (!same) {
+        if (!acc.same) {
+            const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
             const Vec2 unit = Vec2::polar(1.0, p.body_rad);
             e.omega_rad = (unit.dot(vel_l) - unit.dot(vel_r)) / (type.player_size * 2.0);
         }
     }
-    e.stamina_cost = total;
+    e.stamina_cost = shares.total;
     return e;
+}
+
+}  // namespace detail
+
+DashEffect dashEffect(const Model& model, const PlayerState& p, const LegDash& left,
+                      const LegDash& right) {
+    if (!left.active && !right.active) return {};
+    const LegDash idle{};
+    const LegDash& l = left.active ? left : idle;
+    const LegDash& r = right.active ? right : idle;
+    const detail::DashShares shares = detail::dashShares(model, p, l, r);
+    const detail::LegAccels acc = shares.any ? detail::legAccels(model, p, l, r, shares) : detail::LegAccels{};
+    return detail::dashOf(model, p, left.active, shares, acc);
 }
 
 Vec2 dashAccel(const Model& model, const PlayerState& player, double power, double dir_deg) {
@@ -104,7 +131,10 @@ namespace detail {
 
 void applyDash(const Model& model, PlayerState& p, const LegDash& left, const LegDash& right,
                Rng& rng) {
-    const DashEffect e = dashEffect(model, p, left, right);
+    applyDashEffect(model, p, dashEffect(model, p, left, right), rng);
+}
+
+void applyDashEffect(const Model& model, PlayerState& p, const DashEffect& e, Rng& rng) {
     if (!e.counted) return;
     p.accel += e.accel;
     if (e.rotates) {

@@ -89,6 +89,28 @@ void runReferees(const Model& model, BallState& ball, std::span<PlayerState> pla
 /// Player::applyDashEffect with the legs filled from this cycle's command.
 void applyDash(const Model& model, PlayerState& p, const LegDash& left, const LegDash& right,
                Rng& rng);
+/// The state change of applyDash for an effect dashEffect() computed (the one noise term drawn).
+void applyDashEffect(const Model& model, PlayerState& p, const DashEffect& e, Rng& rng);
+
+// dashEffect() in three phases, so the intercept's step can keep the middle one (the costly,
+// velocity-free part) from one cycle to the next (solo_step.h SoloCache).
+/// The stamina each leg asks for and the total the player can give (stamina + extra_stamina).
+struct DashShares {
+    double need_l = 0.0, need_r = 0.0, total = 0.0;
+    bool any = false;  ///< the legs ask for 1e-5 or more: something to apply
+};
+DashShares dashShares(const Model& model, const PlayerState& p, const LegDash& l, const LegDash& r);
+/// Each leg's acceleration (Leg::calcDashAccel) after the server's split of the total. Reads the
+/// player's type, effort, committed body and whether y < 0 (slowness), nothing else.
+struct LegAccels {
+    Vec2 left, right;
+    bool same = false;  ///< a normal dash with bit-identical shares: one evaluation, no rotation
+};
+LegAccels legAccels(const Model& model, const PlayerState& p, const LegDash& l, const LegDash& r,
+                    const DashShares& shares);
+/// The effect from the accelerations and the player's velocity.
+DashEffect dashOf(const Model& model, const PlayerState& p, bool left_active, const DashShares& shares,
+                  const LegAccels& acc);
 
 /// MPObject::_inc for the ball and for one player (angles committed in between).
 void moveBall(const Model& model, BallState& ball, Rng& rng);
