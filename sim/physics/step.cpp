@@ -5,6 +5,7 @@
 #include "sim/physics/step.h"
 
 #include <array>
+#include <cstring>
 #include <cassert>
 #include <cstdint>
 #include <vector>
@@ -13,6 +14,7 @@
 
 #include "sim/physics/formulas.h"
 #include "sim/physics/internal.h"
+#include "sim/physics/solo_step.h"
 
 namespace rc2d::physics {
 
@@ -59,6 +61,20 @@ Legs receive(const Model& model, BallState& ball, std::span<PlayerState> players
     return legs;
 }
 
+// Between steps the pending angles equal the committed ones (updateAngle); this also makes
+// a state written by hand consistent. The collision flags describe this step only.
+void beginStep(PlayerState& p) {
+    p.pending_body_rad = p.body_rad;
+    p.pending_neck_rad = p.neck_rad;
+    p.collided_ball = p.collided_player = p.collided_post = false;
+}
+
+// Player::dash stores a normal (dash P D) in both legs alike.
+void dashLegs(const Model& model, const Dash& d, LegDash& l, LegDash& r) {
+    l = normalizeLegDash(model.server, d.power, d.dir_deg);
+    r = l;
+}
+
 // The legs a stored dash left for applyDashEffect.
 void storedLegs(const Model& model, const PlayerCommands& cmd, Legs src, LegDash& l, LegDash& r) {
     l = {};
@@ -66,8 +82,7 @@ void storedLegs(const Model& model, const PlayerCommands& cmd, Legs src, LegDash
     if (src == Legs::None) return;
     if (src == Legs::FromBody) {
         if (const auto* d = std::get_if<Dash>(&cmd.body)) {
-            l = normalizeLegDash(model.server, d->power, d->dir_deg);
-            r = l;
+            dashLegs(model, *d, l, r);
             return;
         }
     }
@@ -88,13 +103,7 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
     const Vec2 prev_ball = input.prev_ball_pos.value_or(ball.pos);
     const detail::RefLevel refs = detail::refLevel(input);
     const std::size_t n = players.size();
-    // Between steps the pending angles equal the committed ones (updateAngle); this also makes
-    // a state written by hand consistent. The collision flags describe this step only.
-    for (auto& p : players) {
-        p.pending_body_rad = p.body_rad;
-        p.pending_neck_rad = p.neck_rad;
-        p.collided_ball = p.collided_player = p.collided_post = false;
-    }
+    for (auto& p : players) beginStep(p);
     // 1. Commands on receipt, in player index order; remember what filled the legs.
     constexpr std::size_t kInline = 64;
     std::array<Legs, kInline> legs_inline{};
@@ -146,6 +155,75 @@ StepEvents step(const Model& model, BallState& ball, std::span<PlayerState> play
     for (auto& p : players) detail::updateStamina(model, p);
     ev.mode_after = mode;
     return ev;
+}
+
+bool soloStepApplies(const BallState& ball, const PlayerState& player, const BodyCommand& cmd) {
+    // A held ball, a tackle freeze and the other commands take step()'s general paths.
+    if (ball.holder >= 0 || player.tackle_cycles != 0) return false;
+    return std::holds_alternative<Dash>(cmd) || std::holds_alternative<Turn>(cmd) ||
+           std::holds_alternative<NoCommand>(cmd);
+}
+
+bool isNoiseFree(const Model& model) {
+    const auto& sp = model.server;
+    if (sp.ball_rand != 0.0 || sp.player_rand != 0.0 || sp.kick_rand != 0.0) return false;
+    if (model.wind_rand >= kEps || model.wind != Vec2{}) return false;
+    for (const auto& t : model.types) {
+        if (t.kick_rand != 0.0) return false;
+    }
+    return true;
+}
+
+void stepSolo(const Model& model, BallState& ball, PlayerState& player, const BodyCommand& cmd, Rng& rng,
+              SoloCache* cache) {
+    assert(soloStepApplies(ball, player, cmd));
+    assert(!model.types.empty() && "build the Model with withDefaultType/withTypes");
+    // step() with one player, StepInput{} and PlayerCommands{cmd}: the same phases in the same
+    // order, without the command dispatch, the per-player arrays, the referees' bookkeeping
+    // and the player-player pairs that one player cannot have.
+    beginStep(player);
+    if (const auto* d = std::get_if<Dash>(&cmd)) {
+        LegDash l, r;
+        dashLegs(model, *d, l, r);
+        if (cache == nullptr) {
+            detail::applyDash(model, player, l, r, rng);
+        } else {
+            // dashEffect() phase by phase, the middle phase from the cache when every input it
+            // reads is bit-identical to last time.
+            const detail::DashShares shares = detail::dashShares(model, player, l, r);
+            detail::LegAccels acc;
+            if (shares.any) {
+                const auto& sp = model.server;
+                const bool top = player.pos.y < 0.0;
+                const SoloCache::Key key{l.power, l.dir_deg, shares.need_l, shares.need_r, shares.total,
+                                         player.effort, player.body_rad,
+                                         model.types[static_cast<std::size_t>(player.type_index)].dash_power_rate,
+                                         sp.min_dash_power, sp.max_dash_power, sp.side_dash_rate,
+                                         sp.back_dash_rate, top ? slownessFactor(model, player) : 1.0};
+                if (cache->valid_ && std::memcmp(cache->key_.data(), key.data(), sizeof key) == 0) {
+                    acc.left = cache->left_;
+                    acc.right = cache->right_;
+                    acc.same = cache->same_;
+                } else {
+                    acc = detail::legAccels(model, player, l, r, shares);
+                    cache->valid_ = true;
+                    cache->key_ = key;
+                    cache->left_ = acc.left;
+                    cache->right_ = acc.right;
+                    cache->same_ = acc.same;
+                }
+            }
+            detail::applyDashEffect(model, player, detail::dashOf(model, player, l.active, shares, acc), rng);
+        }
+    } else if (const auto* t = std::get_if<Turn>(&cmd)) {
+        detail::applyTurn(model, player, *t, rng);
+    }
+    detail::moveBall(model, ball, rng);
+    detail::movePlayer(model, player, rng);
+    const std::span<PlayerState> one(&player, 1);
+    resolveCollisions(model, ball, one, StepMode::PlayOn, rng);
+    clampPlayersIntoField(one);
+    detail::updateStamina(model, player);
 }
 
 }  // namespace rc2d::physics
