@@ -13,7 +13,7 @@ TEST_F(CliTest, UnknownSubcommandIsNamedWithTheListOfSubcommands) {
     const auto o = runRc2d({"frob"});
     expectError(o, "", "unknown subcommand 'frob'");
     EXPECT_NE(o.err.find("; the subcommands are coach, eval, learn, params, play, replay, "), std::string::npos) << o.err;
-    EXPECT_NE(o.err.find("simcheck, situations, wm-accuracy (rc2d --help)"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("simcheck, situations, solocheck, wm-accuracy (rc2d --help)"), std::string::npos) << o.err;
 }
 
 TEST_F(CliTest, NoSubcommandSaysOneIsRequired) { expectError(runRc2d({}), "", "a subcommand is required"); }
