@@ -8,6 +8,7 @@
 
 #include "sim/physics/control.h"
 #include "sim/physics/formulas.h"
+#include "sim/physics/solo_step.h"
 #include "sim/physics/step.h"
 
 namespace rc2d::skills {
@@ -16,6 +17,17 @@ using geom::Vec2;
 namespace ph = rc2d::physics;
 
 void SimState::advance(const ph::Model& model, const ph::BodyCommand& cmd, ph::Rng& rng) {
+    // Every intercept episode (InterceptEnv::step) and rollout steps through here. With a
+    // noise-free model the one-player step gives the same doubles as the general one
+    // (physics::checkSoloStep, `rc2d solocheck`) for less; noisy episodes keep step().
+    if (ph::isNoiseFree(model) && ph::soloStepApplies(ball, self, cmd)) {
+        // One memo of the dash's velocity-free part per thread (SoloCache: keyed on every
+        // value it reads, so any model, state or episode may follow); SimState stays a plain
+        // copyable state.
+        thread_local ph::SoloCache cache;
+        ph::stepSolo(model, ball, self, cmd, rng, &cache);
+        return;
+    }
     std::array<ph::PlayerCommands, 1> cmds;
     cmds[0].body = cmd;
     ph::step(model, ball, std::span<ph::PlayerState>(&self, 1),
