@@ -99,7 +99,8 @@ SoloCheckReport checkSoloStep(const Model& model, std::uint64_t seed, int episod
         for (int t = 0; t < 30; ++t) {
             const BodyCommand cmd = randomCommand(g);
             if (!soloStepApplies(ball_a, p_a, cmd)) break;
-            const std::array<PlayerCommands, 1> cmds{PlayerCommands{cmd}};
+            std::array<PlayerCommands, 1> cmds;
+            cmds[0].body = cmd;
             step(model, ball_a, std::span<PlayerState>(&p_a, 1), cmds, rng_a);
             stepSolo(model, ball_b, p_b, cmd, rng_b, &cache);
             stepSolo(model, ball_c, p_c, cmd, rng_c);

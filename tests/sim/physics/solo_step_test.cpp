@@ -16,19 +16,20 @@ namespace {
 Model threeTypes() {
     const auto sp = params::ServerParams::v19Defaults();
     std::vector<params::PlayerType> types(3, params::PlayerType::defaultType(sp));
-    types[1].player_decay = 0.47;
-    types[1].inertia_moment = 6.5;
-    types[1].dash_power_rate = 0.0052;
-    types[1].player_size = 0.3;
-    types[1].kickable_margin = 0.8;
-    types[1].extra_stamina = 90.0;
-    types[1].effort_max = 0.92;
-    types[1].effort_min = 0.52;
-    types[2].player_decay = 0.35;
-    types[2].inertia_moment = 3.8;
-    types[2].dash_power_rate = 0.0067;
-    types[2].player_speed_max = 1.2;
-    types[2].kickable_margin = 0.62;
+    // decay, inertia, dash_power_rate, kickable_margin, speed max, extra stamina, effort range
+    const double v[2][8] = {{0.47, 6.5, 0.0052, 0.8, 1.05, 90.0, 0.92, 0.52},
+                            {0.35, 3.8, 0.0067, 0.62, 1.2, 50.0, 1.0, 0.6}};
+    for (int i = 0; i < 2; ++i) {
+        auto& t = types[static_cast<std::size_t>(i) + 1];
+        t.player_decay = v[i][0];
+        t.inertia_moment = v[i][1];
+        t.dash_power_rate = v[i][2];
+        t.kickable_margin = v[i][3];
+        t.player_speed_max = v[i][4];
+        t.extra_stamina = v[i][5];
+        t.effort_max = v[i][6];
+        t.effort_min = v[i][7];
+    }
     return Model::withTypes(sp, types);
 }
 
