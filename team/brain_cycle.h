@@ -15,6 +15,10 @@
 
 namespace rc2d::team::detail {
 
+/// After a set-play kick the taker keeps off the ball this long unless someone else touches it:
+/// a second touch after a dash is a free_kick_fault (FreeKickRef::kickTaken). Cycles.
+inline constexpr int kSetPlayTouchBan = 15;
+
 /// Who gets to the ball first, by the cheap model.
 struct ReachSummary {
     std::optional<int> self;        ///< our own cycles to the ball
