@@ -27,8 +27,6 @@ bool inTheirPenaltyArea(Vec2 p, double goal_x) {
     return std::abs(p.y) < 20.16 && std::abs(goal_x - p.x) < 16.5 && p.x * goal_x > 0;
 }
 
-bool inOwnPenaltyArea(Vec2 p) { return p.x < -36.0 && std::abs(p.y) < 20.16; }
-
 bool insidePitch(Vec2 p, double margin) {
     return std::abs(p.x) < pitch::kHalfLength - margin && std::abs(p.y) < pitch::kHalfWidth - margin;
 }
@@ -213,9 +211,9 @@ std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptio
         for (Vec2 off : kOffsets) {
             const Vec2 target = tm.pos + off;
             if (!insidePitch(target, 1.5)) continue;
-            if (inOwnPenaltyArea(target) && !tm.goalie) continue;
+            if (pitch::inLeftPenaltyArea(target) && !tm.goalie) continue;
             if (tm.goalie) continue;  // never pass to our goalie (back_pass rule)
-            if (o.ball_must_leave_penalty_area && inOwnPenaltyArea(target)) continue;
+            if (o.ball_must_leave_penalty_area && pitch::inLeftPenaltyArea(target)) continue;
             const double d = (target - v.ball.pos).norm();
             // Arrive with a controllable speed: total travel = (v0 - v_end)/(1-decay).
             const double v_end = std::clamp(0.3 + 0.02 * d, 0.4, 1.0);
@@ -231,7 +229,7 @@ std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptio
             const int margin = opp ? *opp - *recv : 20;
             if (margin < o.pass_safety_cycles) continue;
             const Vec2 recv_pt = path.at(*recv, decay);
-            if (o.ball_must_leave_penalty_area && inOwnPenaltyArea(recv_pt)) continue;
+            if (o.ball_must_leave_penalty_area && pitch::inLeftPenaltyArea(recv_pt)) continue;
             double nearest = 30.0;
             for (const auto& op : v.opponents) nearest = std::min(nearest, (op.pos - recv_pt).norm());
             auto plan = planFor(v, target, v0, KickKind::Pass);

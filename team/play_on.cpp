@@ -65,9 +65,8 @@ std::optional<TeamAction> tackleIfWorth(const Cycle& c) {
     // chance for on a dribbler).
     const bool danger = v.ball.pos.x < -30.0 && std::abs(v.ball.pos.y) < 22.0;
     const double min_p = into_goal ? 0.3 : (danger ? 0.5 : 0.75);
-    const bool in_area = v.self.pos.x < -pitch::kHalfLength + pitch::kPenaltyAreaLength &&
-                         std::abs(v.self.pos.y) < pitch::kPenaltyAreaWidth / 2.0;
-    auto t = chooseTackle(c.model, c.planner, v, min_p, lost, !in_area || into_goal);
+    auto t = chooseTackle(c.model, c.planner, v, min_p, lost,
+                          !pitch::inLeftPenaltyArea(v.self.pos) || into_goal);
     // A tackle that leaves the ball at the dribbler's feet next cycle only freezes us for
     // tackle_cycles while he walks past (matches: a defender tackled a dribbler 0.6 m from the
     // ball, the ball moved 0.9 m, he kept it and went by the frozen tackler to score).

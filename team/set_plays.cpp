@@ -44,11 +44,6 @@ int takerUnum(const Cycle& c) {
     return best_unum;
 }
 
-bool inOwnPenaltyArea(Vec2 p) {
-    return p.x < -pitch::kHalfLength + pitch::kPenaltyAreaLength &&
-           std::abs(p.y) < pitch::kPenaltyAreaWidth / 2.0;
-}
-
 // Where self takes our goal kick: the first point of the ball's path beyond the penalty area
 // that self reaches no later than the ball, if no other field player of ours is there sooner.
 std::optional<Vec2> goalKickReception(const Cycle& c) {
@@ -57,7 +52,7 @@ std::optional<Vec2> goalKickReception(const Cycle& c) {
     const double decay = c.reach.ballDecay();
     int out = -1;
     for (int t = 0; t <= 30 && out < 0; ++t) {
-        if (!inOwnPenaltyArea(path.at(t, decay))) out = t;
+        if (!pitch::inLeftPenaltyArea(path.at(t, decay))) out = t;
     }
     if (out < 0) return std::nullopt;
     constexpr int kHorizon = 50;

@@ -84,9 +84,8 @@ std::optional<TackleChoice> chooseTackle(const physics::Model& model, const Kick
         if (!best || score > best_score) {
             best_score = score;
             // Without the planner's safety radius: can someone of them simply put his foot on it?
-            const BallPath gone{own.ball.pos + vel, vel * sp.ball_decay};
-            const auto next = planner.opponentsReach(own, gone, 0, 0.0);
-            best = TackleChoice{dir, p, vel, next.has_value()};
+            const BallPath gone{next, vel * sp.ball_decay};
+            best = TackleChoice{dir, p, vel, planner.opponentsReach(own, gone, 0, 0.0).has_value()};
         }
     }
     return best;

@@ -2,7 +2,6 @@
 #include "skills/intercept/auto_policy.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -162,39 +161,15 @@ std::unique_ptr<InterceptPolicy> makeAutoPolicy(const std::map<std::string, std:
     for (const auto& [k, v] : options) {
         if (k == "base") base = v;
         else if (k == "model") model = v;
-        else if (k == "horizon") {
-            int h = 0;
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), h);
-            if (ec != std::errc() || ptr != v.data() + v.size() || h < 1 || h > 1000)
-                throw std::invalid_argument("auto: option horizon needs an integer in 1..1000, got '" + v + "'");
-            cfg.horizon = h;
-        }
+        else if (k == "horizon") cfg.horizon = intOption("auto", k, v, 1, 1000);
         else if (k == "noise") {
             if (v == "model") cfg.noise = AutoConfig::Noise::Model;
             else if (v == "ignore") cfg.noise = AutoConfig::Noise::Ignore;
             else throw std::invalid_argument("auto: option noise must be model or ignore, got '" + v + "'");
         }
-        else if (k == "samples") {
-            int n = 0;
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-            if (ec != std::errc() || ptr != v.data() + v.size() || n < 1 || n > 64)
-                throw std::invalid_argument("auto: option samples needs an integer in 1..64, got '" + v + "'");
-            cfg.noise_samples = n;
-        }
-        else if (k == "seed") {
-            std::uint64_t sd = 0;
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), sd);
-            if (ec != std::errc() || ptr != v.data() + v.size() || v.empty())
-                throw std::invalid_argument("auto: option seed needs a non-negative integer, got '" + v + "'");
-            cfg.noise_seed = sd;
-        }
-        else if (k == "margin") {
-            double m = 0.0;
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), m);
-            if (ec != std::errc() || ptr != v.data() + v.size() || !(m >= 0.0 && m <= 100.0))
-                throw std::invalid_argument("auto: option margin needs a number of cycles in 0..100, got '" + v + "'");
-            cfg.noise_margin = m;
-        }
+        else if (k == "samples") cfg.noise_samples = intOption("auto", k, v, 1, 64);
+        else if (k == "seed") cfg.noise_seed = seedOption("auto", k, v);
+        else if (k == "margin") cfg.noise_margin = numberOption("auto", k, v, 0.0, 100.0);
         else throw std::invalid_argument("auto: unknown option '" + k + "'");
     }
     if (base != "mb" && base != "omni") throw std::invalid_argument("auto: base must be mb or omni");

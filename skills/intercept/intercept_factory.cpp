@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/intercept_factory.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -26,28 +27,48 @@ void rejectUnknown(const std::string& name, const PolicyOptions& options,
     }
 }
 
-double number(const std::string& name, const std::string& key, const std::string& v) {
-    try {
-        std::size_t used = 0;
-        const double x = std::stod(v, &used);
-        if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(v);
-        return x;
-    } catch (const std::exception&) {
-        throw std::invalid_argument("policy " + name + ": option " + key + " needs a number, got '" +
-                                    v + "'");
-    }
-}
-
 TurnTolerance toleranceFrom(const std::string& name, const PolicyOptions& options) {
     TurnTolerance tol;  // Brainstormers variant
     if (auto it = options.find("eps_deg"); it != options.end()) {
         tol.brainstormers = false;
-        tol.fixed_rad = geom::degToRad(number(name, "eps_deg", it->second));
+        tol.fixed_rad = geom::degToRad(numberOption("policy " + name, "eps_deg", it->second));
     }
     return tol;
 }
 
 }  // namespace
+
+int intOption(const std::string& who, const std::string& key, const std::string& value, int lo, int hi) {
+    int x = 0;
+    const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
+    if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() || x < lo || x > hi)
+        throw std::invalid_argument(who + ": option " + key + " needs an integer in " +
+                                    std::to_string(lo) + ".." + std::to_string(hi) + ", got '" + value + "'");
+    return x;
+}
+
+double numberOption(const std::string& who, const std::string& key, const std::string& value,
+                    double lo, double hi) {
+    double x = 0.0;
+    const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
+    if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() ||
+        !std::isfinite(x) || x < lo || x > hi) {
+        std::ostringstream range;
+        if (std::isfinite(lo) || std::isfinite(hi)) range << " in " << lo << ".." << hi;
+        throw std::invalid_argument(who + ": option " + key + " needs a number" + range.str() +
+                                    ", got '" + value + "'");
+    }
+    return x;
+}
+
+std::uint64_t seedOption(const std::string& who, const std::string& key, const std::string& value) {
+    std::uint64_t x = 0;
+    const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
+    if (value.empty() || ec != std::errc() || ptr != value.data() + value.size())
+        throw std::invalid_argument(who + ": option " + key + " needs a non-negative integer, got '" +
+                                    value + "'");
+    return x;
+}
 
 std::string PolicySpec::str() const {
     std::string s = name;
@@ -124,9 +145,9 @@ std::unique_ptr<InterceptPolicy> makeOracle(const PolicyOptions& options) {
     }
     OracleGrid grid;
     if (auto it = options.find("max_turn_cycles"); it != options.end())
-        grid.max_turn_cycles = static_cast<int>(number(name, it->first, it->second));
+        grid.max_turn_cycles = static_cast<int>(numberOption("policy " + name, it->first, it->second));
     if (auto it = options.find("theta_step_deg"); it != options.end())
-        grid.theta_step_deg = number(name, it->first, it->second);
+        grid.theta_step_deg = numberOption("policy " + name, it->first, it->second);
     return std::make_unique<OraclePolicy>(std::move(grid), std::move(seeds));
 }
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <functional>  // kept for the includers that rely on it
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,6 +24,15 @@ struct PolicySpec {
     /// The spec back as a string (name[:k=v,...]).
     std::string str() const;
 };
+
+/// One option value of a policy spec (start-up only): an integer in [lo, hi], a finite number in
+/// [lo, hi], or a 64-bit seed. Anything else throws std::invalid_argument naming `who` (e.g.
+/// "auto", "policy mb") and the key.
+int intOption(const std::string& who, const std::string& key, const std::string& value, int lo, int hi);
+double numberOption(const std::string& who, const std::string& key, const std::string& value,
+                    double lo = -std::numeric_limits<double>::infinity(),
+                    double hi = std::numeric_limits<double>::infinity());
+std::uint64_t seedOption(const std::string& who, const std::string& key, const std::string& value);
 
 /// Parses "name[:key=value[,key=value...]]". Throws std::invalid_argument on a malformed spec
 /// (start-up only).

@@ -2,7 +2,6 @@
 #include "skills/intercept/learnt_policy.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstring>
 #include <cmath>
 #include <filesystem>
@@ -269,17 +268,21 @@ valuefn::Result<LearntActionConfig> parseLearntMetadata(const std::string& text)
     return R(c);
 }
 
-std::string defaultLearntModelPath() {
-    const std::string rel = "models/learnt_intercept.rc2dv";
+namespace {
+
+// A shipped model file: relative to the working directory when run from the checkout, else in
+// the source tree from the build (not from __FILE__: ccache's base_dir makes __FILE__ relative).
+std::string shippedModelPath(const std::string& rel) {
     if (std::filesystem::exists(rel)) return rel;
-    // The source tree from the build, not from __FILE__: ccache's base_dir makes __FILE__ relative.
     return (std::filesystem::path(RC2D_SOURCE_DIR) / rel).string();
 }
 
+}  // namespace
+
+std::string defaultLearntModelPath() { return shippedModelPath("models/learnt_intercept.rc2dv"); }
+
 std::string defaultLearntNoisyModelPath() {
-    const std::string rel = "models/learnt_intercept_noisy.rc2dv";
-    if (std::filesystem::exists(rel)) return rel;
-    return (std::filesystem::path(RC2D_SOURCE_DIR) / rel).string();
+    return shippedModelPath("models/learnt_intercept_noisy.rc2dv");
 }
 
 LearntPolicy::LearntPolicy(std::shared_ptr<const valuefn::ValueFunction> v, LearntActionConfig cfg)
@@ -304,51 +307,24 @@ InterceptDecision LearntPolicy::decide(const InterceptContext& ctx) {
     const ph::Model& nf = nf_.of(*ctx.model);
     run_cfg_.action_set = ctx.action_set;  // the caller decides classic or modern
     int best = 0;
+    // Under noise: the noisy value where there is one, scored over noisy successors when
+    // samples > 0. A noise-free world keeps the plain greedy lookahead over the noise-free value.
     const physics::Model& world = worldModelOf(ctx);
-    if ((noise_.samples > 0 || v_noisy_) && hasMotionNoise(world)) {
-        // Under noise: the noisy value where there is one, scored over noisy successors when
-        // samples > 0. A noise-free world never comes here.
-        const valuefn::ValueFunction& v = v_noisy_ ? *v_noisy_ : *v_;
-        const SimState s0 = simStateOf(ctx);
-        InterceptDecision d;
-        if (noise_.samples > 0) {
-            const double q = noisyLookahead(nf, world, s0, v, run_cfg_, noise_, noisy_scratch_, &best);
-            d.command = noisy_scratch_.actions[static_cast<std::size_t>(best)].command;
-            d.predicted_cycles = static_cast<int>(std::lround(q));
-        } else {
-            const double q = greedyLookahead(nf, s0, v, run_cfg_, scratch_, &best);
-            d.command = scratch_[static_cast<std::size_t>(best)].command;
-            d.predicted_cycles = static_cast<int>(std::lround(q));
-        }
+    const bool noisy = (noise_.samples > 0 || v_noisy_) && hasMotionNoise(world);
+    const valuefn::ValueFunction& v = noisy && v_noisy_ ? *v_noisy_ : *v_;
+    const SimState s0 = simStateOf(ctx);
+    InterceptDecision d;
+    if (noisy && noise_.samples > 0) {
+        const double q = noisyLookahead(nf, world, s0, v, run_cfg_, noise_, noisy_scratch_, &best);
+        d.command = noisy_scratch_.actions[static_cast<std::size_t>(best)].command;
+        d.predicted_cycles = static_cast<int>(std::lround(q));
         return d;
     }
-    const double q = greedyLookahead(nf, simStateOf(ctx), *v_, run_cfg_, scratch_, &best);
-    InterceptDecision d;
+    const double q = greedyLookahead(nf, s0, v, run_cfg_, scratch_, &best);
     d.command = scratch_[static_cast<std::size_t>(best)].command;
     d.predicted_cycles = static_cast<int>(std::lround(q));
     return d;
 }
-
-namespace {
-
-int intOption(const std::string& key, const std::string& v, int lo, int hi) {
-    int x = 0;
-    const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (ec != std::errc() || ptr != v.data() + v.size() || x < lo || x > hi)
-        throw std::invalid_argument("learnt: option " + key + " needs an integer in " + std::to_string(lo) +
-                                    ".." + std::to_string(hi) + ", got '" + v + "'");
-    return x;
-}
-
-double cyclesOption(const std::string& key, const std::string& v) {
-    double x = 0.0;
-    const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (ec != std::errc() || ptr != v.data() + v.size() || !(x >= 0.0 && x <= 100.0))
-        throw std::invalid_argument("learnt: option " + key + " needs a number in 0..100, got '" + v + "'");
-    return x;
-}
-
-}  // namespace
 
 // `learnt[:model=FILE,noisy_model=FILE|none,samples=K,contenders=M,margin=C,risk=R,depth=D,seed=S]`: the shipped
 // model when no file is given, the noisy lookahead of defaultLearntNoiseConfig() unless the
@@ -363,20 +339,14 @@ std::unique_ptr<InterceptPolicy> makeLearntPolicy(const std::map<std::string, st
         if (k == "model") model = v;
         else if (k == "noisy_model") noisy_model = v;
         else if (k == "samples") {
-            noise.samples = intOption(k, v, 0, 64);
+            noise.samples = intOption("learnt", k, v, 0, 64);
             samples_given = true;
         }
-        else if (k == "contenders") noise.contenders = intOption(k, v, 0, 1000);
-        else if (k == "depth") noise.depth = intOption(k, v, 1, 2);
-        else if (k == "margin") noise.margin = cyclesOption(k, v);
-        else if (k == "risk") noise.risk = cyclesOption(k, v);
-        else if (k == "seed") {
-            std::uint64_t sd = 0;
-            const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), sd);
-            if (ec != std::errc() || ptr != v.data() + v.size() || v.empty())
-                throw std::invalid_argument("learnt: option seed needs a non-negative integer, got '" + v + "'");
-            noise.seed = sd;
-        }
+        else if (k == "contenders") noise.contenders = intOption("learnt", k, v, 0, 1000);
+        else if (k == "depth") noise.depth = intOption("learnt", k, v, 1, 2);
+        else if (k == "margin") noise.margin = numberOption("learnt", k, v, 0.0, 100.0);
+        else if (k == "risk") noise.risk = numberOption("learnt", k, v, 0.0, 100.0);
+        else if (k == "seed") noise.seed = seedOption("learnt", k, v);
         else throw std::invalid_argument("learnt: unknown option '" + k + "'");
     }
     auto p = LearntPolicy::fromFile(model);
