@@ -102,6 +102,16 @@ public:
     }
     bool fail(std::string message) { return fail(i_, std::move(message)); }
 
+    /// The next word through `parse` into `out`; on failure records "expected KIND (WHAT)" at the
+    /// word's start.
+    template <class T, class Parse>
+    bool parsedWord(T& out, const char* kind, const char* what, Parse parse) {
+        skipSpace();
+        const std::size_t at = i_;
+        if (!parse(word(), out)) return fail(at, std::string("expected ") + kind + " (" + what + ")");
+        return true;
+    }
+
     /// Skips blanks and consumes `c` if it is next (records nothing otherwise).
     bool consume(char c) {
         skipSpace();
@@ -152,19 +162,11 @@ public:
     }
     /// A word that is a finite number (parseDouble); `what` names it in the error.
     bool number(double& out, const char* what) {
-        skipSpace();
-        const std::size_t at = i_;
-        const auto w = word();
-        if (!parseDouble(w, out)) return fail(at, std::string("expected a number (") + what + ")");
-        return true;
+        return parsedWord(out, "a number", what, [](std::string_view w, double& x) { return parseDouble(w, x); });
     }
     /// A word that is an int (parseInt); `what` names it in the error.
     bool integer(int& out, const char* what) {
-        skipSpace();
-        const std::size_t at = i_;
-        const auto w = word();
-        if (!parseInt(w, out)) return fail(at, std::string("expected an integer (") + what + ")");
-        return true;
+        return parsedWord(out, "an integer", what, [](std::string_view w, int& x) { return parseInt(w, x); });
     }
     /// A double-quoted string; `out` excludes the quotes. A backslash keeps the next character
     /// inside the string (escapes are returned verbatim).
