@@ -32,26 +32,25 @@ inline std::string_view trimMessage(std::string_view t) {
     return t;
 }
 
-/// Parses a whole token as a finite double (accepts "-0", "6.39889e-17", a leading '+').
-inline bool parseDouble(std::string_view s, double& out) {
-    if (s.empty()) return false;
+/// Parses a whole token (an optional leading '+', then nothing left over) with from_chars.
+template <class T>
+inline bool parseWholeToken(std::string_view s, T& out) {
     const char* first = s.data();
     const char* last = s.data() + s.size();
-    if (*first == '+') ++first;
+    if (first != last && *first == '+') ++first;
     if (first == last) return false;
     const auto [ptr, ec] = std::from_chars(first, last, out);
-    return ec == std::errc() && ptr == last && std::isfinite(out);
+    return ec == std::errc() && ptr == last;
+}
+
+/// Parses a whole token as a finite double (accepts "-0", "6.39889e-17", a leading '+').
+inline bool parseDouble(std::string_view s, double& out) {
+    return parseWholeToken(s, out) && std::isfinite(out);
 }
 
 /// Parses a whole token as an int; an integral real ("3.0") is accepted too.
 inline bool parseInt(std::string_view s, int& out) {
-    if (s.empty()) return false;
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (*first == '+') ++first;
-    if (first == last) return false;
-    const auto [ptr, ec] = std::from_chars(first, last, out);
-    if (ec == std::errc() && ptr == last) return true;
+    if (parseWholeToken(s, out)) return true;
     double d = 0.0;
     if (parseDouble(s, d) && d == std::floor(d) && std::fabs(d) < 2.0e9) {
         out = static_cast<int>(d);
