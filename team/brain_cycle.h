@@ -18,6 +18,8 @@ namespace rc2d::team::detail {
 /// After a set-play kick the taker keeps off the ball this long unless someone else touches it:
 /// a second touch after a dash is a free_kick_fault (FreeKickRef::kickTaken). Cycles.
 inline constexpr int kSetPlayTouchBan = 15;
+/// The longest run of cycles a player holds the ball waiting for a pass to open.
+inline constexpr int kMaxHoldCycles = 6;
 
 /// Who gets to the ball first, by the cheap model.
 struct ReachSummary {

@@ -202,13 +202,21 @@ std::optional<KickPlan> KickPlanner::bestShot(const TeamView& v, const KickOptio
 std::optional<KickPlan> KickPlanner::bestPass(const TeamView& v, const KickOptions& o) const {
     std::optional<KickPlan> best;
     const double decay = reach_->ballDecay();
-    static constexpr Vec2 kOffsets[] = {{0, 0}, {3, 0}, {6, 0}, {2, -3}, {2, 3}};
+    // To the feet, leading, and (for a receiver level with the ball or ahead) through balls
+    // into the space in front of him, which he runs onto: the offside rule looks only at where
+    // he is when the ball is kicked.
+    static constexpr Vec2 kOffsets[] = {{0, 0}, {3, 0}, {6, 0}, {2, -3}, {2, 3},
+                                        {9, 0}, {12, 0}, {8, -4}, {8, 4}};
+    constexpr int kDirectOffsets = 5;
     for (const auto& tm : v.teammates) {
         if (tm.age > 8 || tm.unum == v.self.unum) continue;
         if (tm.pos.x > o.offside_x) continue;  // offside at the moment of the pass
         const double d0 = (tm.pos - v.ball.pos).norm();
         if (d0 < 4.0 || d0 > 40.0) continue;
-        for (Vec2 off : kOffsets) {
+        const int n_off = tm.pos.x > v.ball.pos.x - 2.0 ? static_cast<int>(std::size(kOffsets))
+                                                         : kDirectOffsets;
+        for (int oi = 0; oi < n_off; ++oi) {
+            const Vec2 off = kOffsets[oi];
             const Vec2 target = tm.pos + off;
             if (!insidePitch(target, 1.5)) continue;
             if (pitch::inLeftPenaltyArea(target) && !tm.goalie) continue;
@@ -270,6 +278,55 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
             const Vec2 end = plan->target;
             // Progress towards the goal, safety, and a mild preference for facing the goal.
             plan->score = -(goal - end).norm() + 0.5 * std::min(margin, 6) - 0.2 * std::abs(k);
+            if (!best || plan->score > best->score) best = plan;
+        }
+    }
+    return best;
+}
+
+std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptions& o) const {
+    if (!o.allow_hold) return std::nullopt;
+    const auto& model = reach_->model();
+    const auto& sp = model.server;
+    const auto& me = typeOf(model, v.self.type_index);
+    const double kickable = params::kickableArea(sp, me);
+    const double body_clear = me.player_size + sp.ball_size + 0.15;  // no collision with us
+    // Where each opponent can be next cycle, and how far from there he gets the ball then: a
+    // dash and his kickable area, or a tackle (about 1.7 m already wins it more often than
+    // not: tackle_exponent 6 over tackle_dist 2), with the belief's age as slack.
+    struct Threat {
+        Vec2 at;
+        double radius;
+    };
+    std::vector<Threat> threats;
+    for (const auto& op : v.opponents) {
+        const auto& t = typeOf(model, op.type_index < 0 ? 0 : op.type_index);
+        const double reach = params::kickableArea(sp, t) + params::maxDashAccel(sp, t, 1.0);
+        const double radius = std::max(reach, 0.85 * sp.tackle_dist) + 0.2 + 0.1 * std::min(op.age, 10);
+        threats.push_back({op.pos + op.vel, radius});
+    }
+    const Vec2 me_next = v.self.pos + v.self.vel;
+    std::optional<KickPlan> best;
+    for (double r : {0.55, 0.8}) {
+        const double rr = r * kickable;
+        if (rr < body_clear) continue;
+        for (int k = 0; k < 16; ++k) {
+            const Vec2 spot = me_next + Vec2::polar(rr, k * geom::kPi / 8.0);
+            if (!insidePitch(spot, 0.5)) continue;
+            const Vec2 vel = spot - v.ball.pos;  // the ball's velocity right after the kick
+            // The next kick must first stop what this one gives (the ball moves on at
+            // vel * ball_decay): a ball moved round the body is slowed again next cycle.
+            if (vel.norm() * sp.ball_decay > 0.8 * sp.ball_accel_max) continue;
+            double safety = 10.0;
+            for (const auto& th : threats) {
+                safety = std::min(safety, (spot - th.at).norm() - th.radius);
+            }
+            if (safety <= 0.0) continue;
+            auto plan = planFor(v, spot, vel.norm(), KickKind::Hold);
+            if (!plan) continue;
+            // A slow ball leaves the next kick its full strength.
+            plan->score = std::min(safety, 3.0) - 0.5 * vel.norm();
+            plan->margin = static_cast<int>(safety * 10.0);
             if (!best || plan->score > best->score) best = plan;
         }
     }
@@ -381,18 +438,26 @@ KickPlan KickPlanner::chooseOneKick(const TeamView& v, const KickOptions& o) con
         if (o.allow_dribble) {
             if (auto d = bestDribble(v, o); d && d->target.x > v.ball.pos.x && d->margin >= 4) return *d;
         }
+        // Keeping the ball a cycle or two, clearly out of their reach, lets a teammate get free;
+        // a clearance from here came straight back in 17 of 39 goals that followed our touch.
+        if (auto h = bestHold(v, o); h && h->margin >= 5) return *h;
         return clearance(v, o);
     }
     const auto drib = o.allow_dribble ? bestDribble(v, o) : std::nullopt;
     if (pass && drib) {
-        // A dribble only beats a pass that gains little ground.
+        // A safe pass keeps the ball better than a dribble (a match: 14 of 16 midfield
+        // possessions that ended in a dribble were lost, 6 of 6 that ended in a pass kept),
+        // unless the dribble is safe and gains clearly more ground.
         const double pass_gain = pass->target.x - v.ball.pos.x;
         const double drib_gain = drib->target.x - v.ball.pos.x;
+        if (pass->margin >= 3 && !(drib->margin >= 5 && drib_gain > pass_gain + 3.0)) return *pass;
         if (drib_gain + 2.0 >= pass_gain || (pass->margin < 3 && drib->margin >= 4)) return *drib;
         return *pass;
     }
     if (pass) return *pass;
     if (drib) return *drib;
+    // Nothing safe to play: keep it while a teammate gets free, rather than give it away.
+    if (auto h = bestHold(v, o)) return *h;
     return clearance(v, o);
 }
 

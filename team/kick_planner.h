@@ -12,7 +12,7 @@
 namespace rc2d::team {
 
 /// What the player does with a kickable ball.
-enum class KickKind { Shoot, Pass, Dribble, Clear };
+enum class KickKind { Shoot, Pass, Dribble, Hold, Clear };
 
 /// One evaluated kick: where the ball should go and the command that sends it there.
 struct KickPlan {
@@ -39,6 +39,7 @@ struct KickOptions {
     bool ball_must_leave_penalty_area = false;  ///< goal kicks
     double close_shot_dist = 18.0;  ///< m from the goal centre: shoot if only the goalie can
                                     ///< reach the shot
+    bool allow_hold = true;        ///< false once the player has held the ball long enough
 };
 
 /// Kick maths and the evaluation of shots, passes and dribbles over an own-frame TeamView.
@@ -63,9 +64,13 @@ public:
     std::optional<KickPlan> bestPass(const TeamView& v, const KickOptions& o) const;
     /// The best dribble kick (a short kick ahead that we reach first), if any.
     std::optional<KickPlan> bestDribble(const TeamView& v, const KickOptions& o) const;
+    /// Keep the ball: a soft kick (or none) that leaves it next cycle inside our kickable area and out of every opponent's reach of the next cycle (a dash
+    /// plus the kickable area, the tackle area in front of one facing it), on the side away
+    /// from them; nullopt when no spot is safe. `margin` is the safety in decimetres.
+    std::optional<KickPlan> bestHold(const TeamView& v, const KickOptions& o) const;
     /// A hard kick away from danger (always possible unless the ball is not kickable).
     KickPlan clearance(const TeamView& v, const KickOptions& o) const;
-    /// The plan the player carries out: shoot, else pass, else dribble, else clear. A shot or
+    /// The plan the player carries out: shoot, else pass, else dribble, else hold, else clear. A shot or
     /// clearance that one kick can only make slow (the ball sits badly) becomes a preparing
     /// kick first when no opponent is near (see prepareKick), as multi-step kicks do.
     KickPlan choose(const TeamView& v, const KickOptions& o) const;

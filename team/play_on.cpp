@@ -8,6 +8,7 @@
 #include "team/defense.h"
 #include "team/goalie_geometry.h"
 #include "team/movement.h"
+#include "team/support.h"
 #include "team/tackle.h"
 #include "sim/pitch/dimensions.h"
 
@@ -189,6 +190,18 @@ TeamAction playOnField(const Cycle& c) {
                 }
             }
         }
+    }
+    // Our ball, someone else's to play: offer a pass, near the slot where the lane from the
+    // ball is clear (a match: 7 passes in midfield against 20 possessions there that ended in
+    // a clearance to them, the team mates standing where they could not be reached).
+    if (c.situation == Situation::Attack && !their_ball && r.best_mate && mate_t < self_t) {
+        const Vec2 at = BallPath{v.ball.pos, v.ball.vel}.at(std::min(mate_t, 10), c.reach.ballDecay());
+        std::optional<Vec2> prev;
+        if (c.memory.last_support_time >= v.time - 2) prev = c.memory.last_support;
+        const Vec2 spot = supportSpot(v, slot, at, c.offside_x, prev);
+        c.memory.last_support = spot;
+        c.memory.last_support_time = v.time;
+        return position(c, spot, "support");
     }
     return position(c, slot, "formation");
 }

@@ -267,8 +267,16 @@ KickOptions kickOptions(const Cycle& c) {
         o.allow_shoot = false;
     }
     if (ours && m == ModeKind::KickOff) o.offside_x = 0.0;
-    // A set-play taker who dribbles touches the ball twice (free_kick_fault).
-    if (!isPlayOn(m)) o.allow_dribble = false;
+    // A set-play taker who dribbles or holds touches the ball twice (free_kick_fault).
+    if (!isPlayOn(m)) {
+        o.allow_dribble = false;
+        o.allow_hold = false;
+    }
+    // Holding buys time for a teammate to get free, not forever: they close in meanwhile.
+    const BrainMemory& mem = c.memory;
+    if (mem.last_hold_time == c.v.time - 1 && c.v.time - mem.hold_since >= kMaxHoldCycles) {
+        o.allow_hold = false;
+    }
     return o;
 }
 
@@ -351,11 +359,17 @@ TeamAction playBall(const Cycle& c, const KickOptions& o) {
     const KickPlan plan = c.planner.choose(c.v, o);
     c.memory.last_touch_ours = true;
     if (plan.prepare) return {plan.command, "kick_prepare"};
+    if (plan.kind == KickKind::Hold) {
+        if (c.memory.last_hold_time != c.v.time - 1) c.memory.hold_since = c.v.time;
+        c.memory.last_hold_time = c.v.time;
+        return {plan.command, "hold"};
+    }
     if (plan.kind != KickKind::Dribble) c.memory.last_kick_time = c.v.time;
     switch (plan.kind) {
         case KickKind::Shoot: return {plan.command, "shoot"};
         case KickKind::Pass: return {plan.command, "pass"};
         case KickKind::Dribble: return {plan.command, "dribble"};
+        case KickKind::Hold: return {plan.command, "hold"};
         case KickKind::Clear: return {plan.command, "clear"};
     }
     return {plan.command, "clear"};

@@ -37,6 +37,10 @@ struct BrainMemory {
     Situation situation = Situation::Defence;  ///< last cycle's (kept unless clearly changed)
     int last_kick_time = -1000;    ///< our last kick that sent the ball away (pass, shot, clear)
     int last_block_time = -1000;   ///< the last cycle we blocked a dribbler (kept unless clearly beaten)
+    int hold_since = -1000;        ///< first cycle of the current run of holding the ball
+    int last_hold_time = -1000;    ///< the last cycle we held the ball
+    Vec2 last_support;             ///< where we offered ourselves for a pass last time
+    int last_support_time = -1000; ///< when that was
     // Stamina capacity bookkeeping (the server refills it at each half's kick-off).
     int half = -1;                 ///< index of the half the estimate is for
     double capacity_used = 0.0;    ///< stamina recovered so far this half, i.e. capacity spent

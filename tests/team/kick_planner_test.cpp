@@ -141,5 +141,72 @@ TEST(KickPlanner, ClearsWideRatherThanIntoACloseRaceInFrontOfOurGoal) {
     EXPECT_GT(s_wide, s_central);
 }
 
+TEST(KickPlanner, HoldsTheBallOnTheSideAwayFromThePresser) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 7, {0.0, 0.0}, {0.6, 0.0});
+    v.opponents.push_back(player(5, {2.8, 0.0}));
+    const auto h = kp.bestHold(v, {});
+    ASSERT_TRUE(h);
+    EXPECT_EQ(h->kind, KickKind::Hold);
+    // Behind us, still within our kickable area (1.085 m) next cycle, and out of his reach:
+    // his kickable area plus a dash (0.6 m) is 1.685 m, the tackle 1.7 m, with 0.2 m slack.
+    EXPECT_LT(h->target.x, 0.0);
+    EXPECT_LE(h->target.norm(), 1.085);
+    EXPECT_GT((h->target - Vec2{2.8, 0.0}).norm(), 1.9);
+    EXPECT_GT(h->margin, 0);
+    // The kick does what it says: the ball's next position is the spot.
+    const double rate = kp.kickRate(v.self, v.ball);
+    const Vec2 accel = Vec2::polar(h->command.power * rate, geom::degToRad(h->command.dir_deg));
+    EXPECT_NEAR((v.ball.pos + accel - h->target).norm(), 0.0, 1e-9);
+    // Surrounded at 1.8 m: no spot within our reach is out of theirs.
+    v.opponents.clear();
+    for (int i = 0; i < 8; ++i) v.opponents.push_back(player(i + 2, Vec2::polar(1.8, i * geom::kPi / 4)));
+    EXPECT_FALSE(kp.bestHold(v, {}));
+    KickOptions no;
+    no.allow_hold = false;
+    v.opponents = {player(5, {2.8, 0.0})};
+    EXPECT_FALSE(kp.bestHold(v, no));
+}
+
+TEST(KickPlanner, HoldsRatherThanClearsInMidfieldWhenNothingIsOn) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 7, {0.0, 0.0}, {0.6, 0.0});
+    for (int i = 0; i < 8; ++i) {
+        v.opponents.push_back(player(i + 2, Vec2{0.6, 0.0} + Vec2::polar(3.2, i * geom::kPi / 4)));
+    }
+    EXPECT_FALSE(kp.bestDribble(v, {}));
+    EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Hold);
+    KickOptions no;
+    no.allow_hold = false;
+    EXPECT_EQ(kp.choose(v, no).kind, KickKind::Clear);
+}
+
+TEST(KickPlanner, LeadsAForwardButNotIntoADefender) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 6, {0.0, 0.0}, {0.6, 0.0});
+    v.teammates.push_back(player(9, {15.0, 8.0}));
+    v.opponents.push_back(player(1, {50.0, 0.0}, true));
+    KickOptions o;
+    o.offside_x = 16.0;  // onside now; where he receives it does not matter
+    const auto p = kp.bestPass(v, o);
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->receiver, 9);
+    // Nothing near: a through ball, faster than the longest lead of a direct pass gives
+    // (6 m ahead of him, 21.9 m away: 0.74 + 21.9 (1 - 0.94) = 2.05 m/cycle), met running.
+    EXPECT_GT(p->first_speed, 2.05 + 0.2);
+    EXPECT_GE(p->margin, o.pass_safety_cycles);
+    // A defender in that space: the ball goes to his feet or short of the defender instead.
+    v.opponents.push_back(player(4, {21.0, 8.0}));
+    const auto q = kp.bestPass(v, o);
+    ASSERT_TRUE(q);
+    EXPECT_LT(q->target.x, 15.5);
+}
+
 }  // namespace
 }  // namespace rc2d::team

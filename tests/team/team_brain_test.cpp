@@ -5,6 +5,8 @@
 #include <variant>
 
 #include "team/team_brain.h"
+#include "team/brain_cycle.h"
+#include "team/support.h"
 #include "team_fixture.h"
 
 namespace rc2d::team {
@@ -28,10 +30,34 @@ TEST(TeamBrain, FastestTeammateChasesTheOthersKeepFormation) {
     v.opponents.push_back(player(9, {15.0, -8.0}));
     const auto a = brain.decide(v);
     EXPECT_EQ(a.intent, "chase");
-    // A teammate right at the ball: we take our formation slot instead.
+    // A teammate right at the ball: we do not chase, we offer a pass near our slot instead.
     v.teammates.push_back(player(8, {0.0, -7.0}));
     auto brain2 = makeBrain(m);
-    EXPECT_EQ(brain2.decide(v).intent, "formation");
+    EXPECT_EQ(brain2.decide(v).intent, "support");
+    EXPECT_LE((brain2.memory().last_support -
+               Formation::defaultFormation().position(7, {0.0, -8.0}, Situation::Attack))
+                  .norm(),
+              SupportOptions{}.radius + 1e-9);
+}
+
+TEST(TeamBrain, HoldsTheBallOnlyForAFewCycles) {
+    // Nobody to pass to, a ring of opponents 3.2 m away: no dribble, but the ball can be kept
+    // out of their reach for now. After kMaxHoldCycles cycles of holding, it is played.
+    const auto m = defaultModel();
+    auto brain = makeBrain(m);
+    auto v = playOnView(m, 7, {0.0, 0.0}, {0.6, 0.0});
+    for (int i = 0; i < 8; ++i) {
+        v.opponents.push_back(player(i + 2, Vec2{0.6, 0.0} + Vec2::polar(3.2, i * geom::kPi / 4)));
+    }
+    for (int k = 0; k < detail::kMaxHoldCycles; ++k) {
+        v.time = 100 + k;
+        EXPECT_EQ(brain.decide(v).intent, "hold") << k;
+    }
+    v.time = 100 + detail::kMaxHoldCycles;
+    EXPECT_NE(brain.decide(v).intent, "hold");
+    // A break (someone else had the ball) starts a new run.
+    v.time += 5;
+    EXPECT_EQ(brain.decide(v).intent, "hold");
 }
 
 TEST(TeamBrain, ShootsWhenAGoalIsLikely) {
