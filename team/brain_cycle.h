@@ -19,7 +19,7 @@ namespace rc2d::team::detail {
 /// a second touch after a dash is a free_kick_fault (FreeKickRef::kickTaken). Cycles.
 inline constexpr int kSetPlayTouchBan = 15;
 /// The longest run of cycles a player holds the ball waiting for a pass to open.
-inline constexpr int kMaxHoldCycles = 6;
+inline constexpr int kMaxHoldCycles = 3;
 
 /// Who gets to the ball first, by the cheap model.
 struct ReachSummary {

@@ -14,6 +14,8 @@ namespace rc2d::team {
 namespace {
 
 constexpr int kHorizon = 50;
+// Dribble directions allowed off the body axis (deg).
+constexpr double kDribbleCone = 45.0;
 
 const params::PlayerType& typeOf(const physics::Model& m, int idx) {
     static const params::PlayerType kDefault{};
@@ -260,6 +262,10 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
     const double to_goal = (goal - v.ball.pos).angleRad();
     for (int k = -6; k <= 6; ++k) {
         const double dir = geom::normalizeRad(to_goal + geom::degToRad(15.0 * k));
+        // Only where the body already points: a ball kicked off to the side or behind has to
+        // be chased after a turn (matches: dribbles 100-150 degrees off the body axis, then a
+        // turn of 180, and the ball was theirs).
+        if (std::abs(geom::normalizeRad(dir - v.self.body_rad)) > geom::degToRad(kDribbleCone)) continue;
         for (double speed : {0.55, 0.8}) {
             if (maxSpeedTowards(v.self, v.ball, dir) < speed) continue;
             const BallPath path{v.ball.pos, Vec2::polar(speed, dir)};
@@ -284,6 +290,31 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
     return best;
 }
 
+std::optional<double> KickPlanner::holdSafety(const TeamView& v, Vec2 spot) const {
+    const auto& model = reach_->model();
+    const auto& sp = model.server;
+    // Where each opponent can be next cycle, and how far from there he gets the ball then: a
+    // dash and his kickable area, or a tackle (about 1.7 m already wins it more often than
+    // not: tackle_exponent 6 over tackle_dist 2), with the belief's age as slack.
+    double safety = 10.0;
+    for (const auto& op : v.opponents) {
+        const auto& t = typeOf(model, op.type_index < 0 ? 0 : op.type_index);
+        const double slack = 0.1 * std::min(op.age, 10);
+        // He can play the ball this very cycle (kick or tackle with ours): a soft touch then
+        // only loses the race (matches: most holds that lost the ball were contested so, the
+        // ball leaving at 2-3 m/cycle).
+        if ((v.ball.pos - op.pos).norm() <
+            std::max(params::kickableArea(sp, t), 0.85 * sp.tackle_dist) + slack) {
+            return std::nullopt;
+        }
+        const double reach = params::kickableArea(sp, t) + params::maxDashAccel(sp, t, 1.0);
+        const double radius = std::max(reach, 0.85 * sp.tackle_dist) + 0.2 + slack;
+        safety = std::min(safety, (spot - (op.pos + op.vel)).norm() - radius);
+    }
+    if (safety <= 0.0) return std::nullopt;
+    return safety;
+}
+
 std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptions& o) const {
     if (!o.allow_hold) return std::nullopt;
     const auto& model = reach_->model();
@@ -291,20 +322,6 @@ std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptio
     const auto& me = typeOf(model, v.self.type_index);
     const double kickable = params::kickableArea(sp, me);
     const double body_clear = me.player_size + sp.ball_size + 0.15;  // no collision with us
-    // Where each opponent can be next cycle, and how far from there he gets the ball then: a
-    // dash and his kickable area, or a tackle (about 1.7 m already wins it more often than
-    // not: tackle_exponent 6 over tackle_dist 2), with the belief's age as slack.
-    struct Threat {
-        Vec2 at;
-        double radius;
-    };
-    std::vector<Threat> threats;
-    for (const auto& op : v.opponents) {
-        const auto& t = typeOf(model, op.type_index < 0 ? 0 : op.type_index);
-        const double reach = params::kickableArea(sp, t) + params::maxDashAccel(sp, t, 1.0);
-        const double radius = std::max(reach, 0.85 * sp.tackle_dist) + 0.2 + 0.1 * std::min(op.age, 10);
-        threats.push_back({op.pos + op.vel, radius});
-    }
     const Vec2 me_next = v.self.pos + v.self.vel;
     std::optional<KickPlan> best;
     for (double r : {0.55, 0.8}) {
@@ -317,20 +334,27 @@ std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptio
             // The next kick must first stop what this one gives (the ball moves on at
             // vel * ball_decay): a ball moved round the body is slowed again next cycle.
             if (vel.norm() * sp.ball_decay > 0.8 * sp.ball_accel_max) continue;
-            double safety = 10.0;
-            for (const auto& th : threats) {
-                safety = std::min(safety, (spot - th.at).norm() - th.radius);
-            }
-            if (safety <= 0.0) continue;
+            const auto safety = holdSafety(v, spot);
+            if (!safety) continue;
             auto plan = planFor(v, spot, vel.norm(), KickKind::Hold);
             if (!plan) continue;
             // A slow ball leaves the next kick its full strength.
-            plan->score = std::min(safety, 3.0) - 0.5 * vel.norm();
-            plan->margin = static_cast<int>(safety * 10.0);
+            plan->score = std::min(*safety, 3.0) - 0.5 * vel.norm();
+            plan->margin = static_cast<int>(*safety * 10.0);
             if (!best || plan->score > best->score) best = plan;
         }
     }
     return best;
+}
+
+bool KickPlanner::staysWithoutKick(const TeamView& v) const {
+    const auto& model = reach_->model();
+    const auto& me = typeOf(model, v.self.type_index);
+    const Vec2 spot = v.ball.pos + v.ball.vel;
+    const double d = (spot - (v.self.pos + v.self.vel)).norm();
+    if (d > params::kickableArea(model.server, me) - 0.2) return false;
+    if (d < me.player_size + model.server.ball_size + 0.1) return false;  // it would hit us
+    return insidePitch(spot, 0.5) && holdSafety(v, spot).has_value();
 }
 
 double KickPlanner::loosePathScore(const TeamView& v, const BallPath& path, int* t_opp_out) const {
@@ -436,11 +460,10 @@ KickPlan KickPlanner::chooseOneKick(const TeamView& v, const KickOptions& o) con
     if (v.ball.pos.x < -20.0) {
         if (pass && pass->target.x > v.ball.pos.x - 3.0) return *pass;
         if (o.allow_dribble) {
-            if (auto d = bestDribble(v, o); d && d->target.x > v.ball.pos.x && d->margin >= 4) return *d;
+            if (auto d = bestDribble(v, o); d && d->target.x > v.ball.pos.x && d->margin >= 5) return *d;
         }
-        // Keeping the ball a cycle or two, clearly out of their reach, lets a teammate get free;
-        // a clearance from here came straight back in 17 of 39 goals that followed our touch.
-        if (auto h = bestHold(v, o); h && h->margin >= 5) return *h;
+        // No holding here: two matches lost 10 of 12 possessions in our third that ended in a
+        // hold (a clearance loses about three in four, but 20-30 m further from our goal).
         return clearance(v, o);
     }
     const auto drib = o.allow_dribble ? bestDribble(v, o) : std::nullopt;
@@ -456,8 +479,9 @@ KickPlan KickPlanner::chooseOneKick(const TeamView& v, const KickOptions& o) con
     }
     if (pass) return *pass;
     if (drib) return *drib;
-    // Nothing safe to play: keep it while a teammate gets free, rather than give it away.
-    if (auto h = bestHold(v, o)) return *h;
+    // Nothing safe to play: keep it while a teammate gets free, rather than give it away
+    // (with some room: in two matches all 9 midfield possessions that ended in a hold were lost).
+    if (auto h = bestHold(v, o); h && h->margin >= 3) return *h;
     return clearance(v, o);
 }
 

@@ -168,6 +168,10 @@ TEST(KickPlanner, HoldsTheBallOnTheSideAwayFromThePresser) {
     no.allow_hold = false;
     v.opponents = {player(5, {2.8, 0.0})};
     EXPECT_FALSE(kp.bestHold(v, no));
+    // One who can tackle the ball now (1.6 m from it, the tackle reaches 2 m) plays it this
+    // cycle with us, wherever we would put it.
+    v.opponents = {player(5, {2.2, 0.0})};
+    EXPECT_FALSE(kp.bestHold(v, {}));
 }
 
 TEST(KickPlanner, HoldsRatherThanClearsInMidfieldWhenNothingIsOn) {
@@ -206,6 +210,20 @@ TEST(KickPlanner, LeadsAForwardButNotIntoADefender) {
     const auto q = kp.bestPass(v, o);
     ASSERT_TRUE(q);
     EXPECT_LT(q->target.x, 15.5);
+}
+
+TEST(KickPlanner, DribblesOnlyWhereTheBodyPoints) {
+    const auto m = defaultModel();
+    const ReachModel rm(m);
+    const KickPlanner kp(rm);
+    auto v = playOnView(m, 9, {0.0, 0.0}, {0.6, 0.0});
+    v.self.body_rad = geom::kPi;  // facing our own goal: every forward dribble is off the axis
+    EXPECT_FALSE(kp.bestDribble(v, {}));
+    v.self.body_rad = geom::degToRad(40.0);
+    const auto d = kp.bestDribble(v, {});
+    ASSERT_TRUE(d);
+    const double dir = (d->target - v.ball.pos).angleRad();
+    EXPECT_LE(std::abs(geom::normalizeRad(dir - v.self.body_rad)), geom::degToRad(45.0) + 0.2);
 }
 
 }  // namespace
