@@ -29,16 +29,6 @@ bool inTheirPenaltyArea(Vec2 p, double goal_x) {
     return std::abs(p.y) < 20.16 && std::abs(goal_x - p.x) < 16.5 && p.x * goal_x > 0;
 }
 
-// How far (m) an opponent seen `age` cycles ago may be from where we last saw him, beyond his
-// reach: little for the usual gap between two looks (a player sees every one to three
-// cycles), then growing about as fast as a player runs without sprinting. The world model
-// keeps a player 30 cycles; a clearance from our area went straight to an opponent behind
-// the kicker, seen long ago (a match, cycle 3237).
-double staleSlack(int age) {
-    const int a = std::max(age, 0);
-    return a <= 3 ? 0.1 * a : std::min(0.3 + 0.35 * (a - 3), 4.0);
-}
-
 bool insidePitch(Vec2 p, double margin) {
     return std::abs(p.x) < pitch::kHalfLength - margin && std::abs(p.y) < pitch::kHalfWidth - margin;
 }
@@ -109,7 +99,7 @@ std::optional<int> KickPlanner::opponentsReach(const TeamView& v, const BallPath
     std::optional<int> best;
     for (const auto& o : v.opponents) {
         Mover m = moverOf(*reach_, o, inTheirPenaltyArea(o.pos, pitch::kHalfLength) || o.goalie);
-        m.reach_radius = reach_->reachRadius(m) + extra_radius + staleSlack(o.age);
+        m.reach_radius = reach_->reachRadius(m) + extra_radius + 0.1 * std::min(o.age, 10);
         const auto t = reach_->cyclesToBall(m, path, best ? std::min(*best, horizon) : horizon);
         if (t && (!best || *t < *best)) best = t;
     }
@@ -132,7 +122,7 @@ bool KickPlanner::fieldPlayersReach(const TeamView& v, const BallPath& path, int
     for (const auto& o : v.opponents) {
         if (o.goalie) continue;
         Mover m = moverOf(*reach_, o, false);
-        m.reach_radius = reach_->reachRadius(m) + staleSlack(o.age);
+        m.reach_radius = reach_->reachRadius(m) + 0.1 * std::min(o.age, 10);
         if (reach_->cyclesToBall(m, path, horizon)) return true;
     }
     return false;
@@ -309,7 +299,7 @@ std::optional<double> KickPlanner::holdSafety(const TeamView& v, Vec2 spot) cons
     double safety = 10.0;
     for (const auto& op : v.opponents) {
         const auto& t = typeOf(model, op.type_index < 0 ? 0 : op.type_index);
-        const double slack = staleSlack(op.age);
+        const double slack = 0.1 * std::min(op.age, 10);
         // He can play the ball this very cycle (kick or tackle with ours): a soft touch then
         // only loses the race (matches: most holds that lost the ball were contested so, the
         // ball leaving at 2-3 m/cycle).

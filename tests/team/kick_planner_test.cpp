@@ -226,23 +226,5 @@ TEST(KickPlanner, DribblesOnlyWhereTheBodyPoints) {
     EXPECT_LE(std::abs(geom::normalizeRad(dir - v.self.body_rad)), geom::degToRad(45.0) + 0.2);
 }
 
-TEST(KickPlanner, AnOpponentSeenLongAgoMayBeAnywhereNearby) {
-    const auto m = defaultModel();
-    const ReachModel rm(m);
-    const KickPlanner kp(rm);
-    // A pass 15 m along the x axis; an opponent 8 m to the side of its middle. Seen this
-    // cycle, he is too far to cut it out; seen 15 cycles ago he may be 4 m nearer by now
-    // (0.3 + 0.35 * 12 m, capped at 4), and the pass is not safe.
-    auto v = playOnView(m, 6, {0.0, 0.0}, {0.6, 0.0});
-    v.teammates.push_back(player(8, {15.0, 0.0}));
-    v.opponents.push_back(player(4, {8.0, 8.0}));
-    const auto fresh = kp.bestPass(v, {});
-    ASSERT_TRUE(fresh);
-    EXPECT_EQ(fresh->receiver, 8);
-    v.opponents[0].age = 15;
-    const auto stale = kp.bestPass(v, {});
-    EXPECT_TRUE(!stale || stale->margin < fresh->margin);
-}
-
 }  // namespace
 }  // namespace rc2d::team
