@@ -14,8 +14,6 @@ namespace rc2d::team {
 namespace {
 
 constexpr int kHorizon = 50;
-// Dribble directions allowed off the body axis (deg).
-constexpr double kDribbleCone = 45.0;
 
 const params::PlayerType& typeOf(const physics::Model& m, int idx) {
     static const params::PlayerType kDefault{};
@@ -262,10 +260,6 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
     const double to_goal = (goal - v.ball.pos).angleRad();
     for (int k = -6; k <= 6; ++k) {
         const double dir = geom::normalizeRad(to_goal + geom::degToRad(15.0 * k));
-        // Only where the body already points: a ball kicked off to the side or behind has to
-        // be chased after a turn (matches: dribbles 100-150 degrees off the body axis, then a
-        // turn of 180, and the ball was theirs).
-        if (std::abs(geom::normalizeRad(dir - v.self.body_rad)) > geom::degToRad(kDribbleCone)) continue;
         for (double speed : {0.55, 0.8}) {
             if (maxSpeedTowards(v.self, v.ball, dir) < speed) continue;
             const BallPath path{v.ball.pos, Vec2::polar(speed, dir)};
@@ -345,16 +339,6 @@ std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptio
         }
     }
     return best;
-}
-
-bool KickPlanner::staysWithoutKick(const TeamView& v) const {
-    const auto& model = reach_->model();
-    const auto& me = typeOf(model, v.self.type_index);
-    const Vec2 spot = v.ball.pos + v.ball.vel;
-    const double d = (spot - (v.self.pos + v.self.vel)).norm();
-    if (d > params::kickableArea(model.server, me) - 0.2) return false;
-    if (d < me.player_size + model.server.ball_size + 0.1) return false;  // it would hit us
-    return insidePitch(spot, 0.5) && holdSafety(v, spot).has_value();
 }
 
 double KickPlanner::loosePathScore(const TeamView& v, const BallPath& path, int* t_opp_out) const {

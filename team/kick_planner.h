@@ -68,10 +68,6 @@ public:
     /// plus the kickable area, the tackle area in front of one facing it), on the side away
     /// from them; nullopt when no spot is safe. `margin` is the safety in decimetres.
     std::optional<KickPlan> bestHold(const TeamView& v, const KickOptions& o) const;
-    /// True when the ball, left alone, is next cycle still in our kickable area (clear of our
-    /// body) and out of the opponents' reach, as bestHold judges it: the player may then turn
-    /// instead of kicking.
-    bool staysWithoutKick(const TeamView& v) const;
     /// A hard kick away from danger (always possible unless the ball is not kickable).
     KickPlan clearance(const TeamView& v, const KickOptions& o) const;
     /// The plan the player carries out: shoot, else pass, else dribble, else hold, else clear. A shot or

@@ -362,13 +362,6 @@ TeamAction playBall(const Cycle& c, const KickOptions& o) {
     if (plan.kind == KickKind::Hold) {
         if (c.memory.last_hold_time != c.v.time - 1) c.memory.hold_since = c.v.time;
         c.memory.last_hold_time = c.v.time;
-        // Facing away from their goal, and the ball stays with us anyway: turn with it, so
-        // that the next dribble or pass goes where the body points.
-        const double to_goal = (Vec2{o.goal_x, 0.0} - c.v.self.pos).angleRad();
-        if (std::abs(geom::normalizeRad(to_goal - c.v.self.body_rad)) > geom::degToRad(30.0) &&
-            c.planner.staysWithoutKick(c.v)) {
-            return {turnTowards(c.model, c.v.self, to_goal), "hold_turn"};
-        }
         return {plan.command, "hold"};
     }
     if (plan.kind != KickKind::Dribble) c.memory.last_kick_time = c.v.time;

@@ -212,19 +212,5 @@ TEST(KickPlanner, LeadsAForwardButNotIntoADefender) {
     EXPECT_LT(q->target.x, 15.5);
 }
 
-TEST(KickPlanner, DribblesOnlyWhereTheBodyPoints) {
-    const auto m = defaultModel();
-    const ReachModel rm(m);
-    const KickPlanner kp(rm);
-    auto v = playOnView(m, 9, {0.0, 0.0}, {0.6, 0.0});
-    v.self.body_rad = geom::kPi;  // facing our own goal: every forward dribble is off the axis
-    EXPECT_FALSE(kp.bestDribble(v, {}));
-    v.self.body_rad = geom::degToRad(40.0);
-    const auto d = kp.bestDribble(v, {});
-    ASSERT_TRUE(d);
-    const double dir = (d->target - v.ball.pos).angleRad();
-    EXPECT_LE(std::abs(geom::normalizeRad(dir - v.self.body_rad)), geom::degToRad(45.0) + 0.2);
-}
-
 }  // namespace
 }  // namespace rc2d::team

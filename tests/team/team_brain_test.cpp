@@ -403,24 +403,5 @@ TEST(TeamBrain, OffsideLineIsTheSecondLastDefender) {
     EXPECT_DOUBLE_EQ(offsideLineX(v), 0.0);
 }
 
-TEST(TeamBrain, TurnsWithTheBallWhenHoldingItFacingBack) {
-    // Facing our goal, the ball resting at his side, opponents 3.2 m off: he keeps the ball by
-    // turning towards their goal instead of kicking it.
-    const auto m = defaultModel();
-    auto brain = makeBrain(m);
-    auto v = playOnView(m, 7, {0.0, 0.0}, {0.0, 0.7});
-    v.self.body_rad = geom::kPi;
-    for (int i = 0; i < 8; ++i) {
-        v.opponents.push_back(player(i + 2, Vec2{0.0, 0.7} + Vec2::polar(3.2, i * geom::kPi / 4)));
-    }
-    const auto a = brain.decide(v);
-    EXPECT_EQ(a.intent, "hold_turn");
-    EXPECT_TRUE(is<physics::Turn>(a));
-    // The same, but the ball rolling away: a kick keeps it.
-    v.ball.vel = {0.0, 0.6};
-    auto brain2 = makeBrain(m);
-    EXPECT_EQ(brain2.decide(v).intent, "hold");
-}
-
 }  // namespace
 }  // namespace rc2d::team
