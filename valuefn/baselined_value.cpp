@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <stdexcept>
 
@@ -11,7 +12,7 @@
 namespace rc2d::valuefn {
 
 BaselinedValue::BaselinedValue(KinematicParams p, std::unique_ptr<ValueFunction> residual)
-    : p_(p), residual_(std::move(residual)) {
+    : p_(p), table_(kinematicTable(p)), residual_(std::move(residual)) {
     if (!residual_ || !validResidualDim(residual_->inputDim()))
         throw std::invalid_argument("BaselinedValue: the residual needs 9 or 11 inputs (6-D state + 3 or 5 features)");
 }
@@ -23,10 +24,19 @@ double BaselinedValue::baseline(std::span<const double> x) const {
 std::array<double, BaselinedValue::kMaxResidualDim> BaselinedValue::residualInput(
     std::span<const double> x, double* baseline) const {
     const auto s = denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]});
-    const int features = residualDim() - 6;
+    const auto e = kinematicEstimates(s, p_, table_, estimateCount());
+    return residualInputWith(x, s, e, baseline);
+}
+
+int BaselinedValue::estimateCount() const {
     // Delays 1 and 2 only when the residual reads them (features 4 and 5).
-    const auto e = kinematicEstimates(s, p_, features > 3 ? kMaxKinematicDelay + 1 : 1);
-    const auto f = kinematicFeatures(s, e, features);
+    return residualDim() - 6 > 3 ? kMaxKinematicDelay + 1 : 1;
+}
+
+std::array<double, BaselinedValue::kMaxResidualDim> BaselinedValue::residualInputWith(
+    std::span<const double> x, const InterceptState& s,
+    const std::array<KinematicEstimate, kMaxKinematicDelay + 1>& e, double* baseline) const {
+    const auto f = kinematicFeatures(s, e, residualDim() - 6);
     if (baseline) *baseline = e[0].cycles;
     std::array<double, kMaxResidualDim> in{};
     std::copy(x.begin(), x.begin() + 6, in.begin());
@@ -38,6 +48,47 @@ double BaselinedValue::evaluate(std::span<const double> x) const {
     double b = 0.0;
     const auto in = residualInput(x, &b);
     return b + residual_->evaluate(std::span<const double>(in.data(), static_cast<std::size_t>(residualDim())));
+}
+
+void BaselinedValue::evaluateBatch(std::span<const double> xs, std::span<double> out) const {
+    // Chunks of 64 states: the baselines and residual inputs on the stack, then one batch call
+    // of the residual; each value is b + R exactly as in evaluate(). The kinematic estimates
+    // read neither the body angle (x[5]) nor anything else a turn changes, so the successors of
+    // the lookahead's turns share them: a state whose x[0..4] equal those of one of the last two
+    // estimated states (bit for bit) reuses its estimates.
+    constexpr std::size_t kChunk = 64;
+    const auto dim = static_cast<std::size_t>(residualDim());
+    const int count = estimateCount();
+    double in[kChunk * kMaxResidualDim], base[kChunk], res[kChunk];
+    struct Memo {
+        std::array<double, 5> key{};
+        std::array<KinematicEstimate, kMaxKinematicDelay + 1> e{};
+        bool valid = false;
+    };
+    std::array<Memo, 2> memo{};
+    std::size_t next_slot = 0;
+    for (std::size_t r0 = 0; r0 < out.size(); r0 += kChunk) {
+        const std::size_t m = std::min(kChunk, out.size() - r0);
+        for (std::size_t k = 0; k < m; ++k) {
+            const auto x = xs.subspan((r0 + k) * 6, 6);
+            const auto s = denormaliseInterceptState({x[0], x[1], x[2], x[3], x[4], x[5]});
+            const Memo* hit = nullptr;
+            for (const Memo& mm : memo)
+                if (mm.valid && std::memcmp(mm.key.data(), x.data(), sizeof mm.key) == 0) hit = &mm;
+            if (!hit) {
+                Memo& slot = memo[next_slot];
+                next_slot = (next_slot + 1) % memo.size();
+                std::copy(x.begin(), x.begin() + 5, slot.key.begin());
+                slot.e = kinematicEstimates(s, p_, table_, count);
+                slot.valid = true;
+                hit = &slot;
+            }
+            const auto row = residualInputWith(x, s, hit->e, &base[k]);
+            std::copy(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(dim), in + k * dim);
+        }
+        residual_->evaluateBatch(std::span<const double>(in, m * dim), std::span<double>(res, m));
+        for (std::size_t k = 0; k < m; ++k) out[r0 + k] = base[k] + res[k];
+    }
 }
 
 FitReport BaselinedValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) {

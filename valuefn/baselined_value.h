@@ -30,6 +30,8 @@ public:
     std::string kind() const override { return "baselined"; }
     int inputDim() const override { return 6; }
     double evaluate(std::span<const double> x) const override;
+    /// The kinematic part state by state, the residual of up to 64 states in one batch call.
+    void evaluateBatch(std::span<const double> xs, std::span<double> out) const override;
     FitReport fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) override;
     void update(std::span<const double> x, double target, double rate) override;
     void savePayload(ByteWriter& w) const override;
@@ -47,7 +49,14 @@ public:
     const ValueFunction& residual() const { return *residual_; }
 
 private:
+    int estimateCount() const;
+    /// residualInput from the estimates e of the denormalised state s of x.
+    std::array<double, kMaxResidualDim> residualInputWith(
+        std::span<const double> x, const InterceptState& s,
+        const std::array<KinematicEstimate, kMaxKinematicDelay + 1>& e, double* baseline) const;
+
     KinematicParams p_;
+    KinematicTable table_;  ///< kinematicTable(p_)
     std::unique_ptr<ValueFunction> residual_;
 };
 

@@ -6,22 +6,33 @@
 
 namespace rc2d::valuefn {
 
+InterceptFrame interceptFrame(geom::Vec2 ball_pos, geom::Vec2 ball_vel, geom::Vec2 player_pos,
+                              geom::Vec2 player_vel) {
+    const geom::Vec2 rel = ball_pos - player_pos;
+    InterceptFrame f;
+    f.phi = rel.angleRad();  // 0 when the ball sits on the player (no direction)
+    f.dist = rel.norm();
+    f.ball_vel = ball_vel.rotated(-f.phi);
+    f.player_vel = player_vel.rotated(-f.phi);
+    return f;
+}
+
+InterceptState encodeInFrame(const InterceptFrame& f, double body_rad) {
+    const double a = geom::normalizeRad(body_rad - f.phi);
+    const double m = a < 0.0 ? -1.0 : 1.0;  // mirror y so alpha >= 0
+    InterceptState s;
+    s.dist = f.dist;
+    s.alpha_rad = std::abs(a);
+    s.ball_vx = f.ball_vel.x;
+    s.ball_vy = m * f.ball_vel.y;
+    s.player_vx = f.player_vel.x;
+    s.player_vy = m * f.player_vel.y;
+    return s;
+}
+
 InterceptState encodeInterceptState(geom::Vec2 ball_pos, geom::Vec2 ball_vel,
                                     geom::Vec2 player_pos, geom::Vec2 player_vel, double body_rad) {
-    const geom::Vec2 rel = ball_pos - player_pos;
-    const double phi = rel.angleRad();  // 0 when the ball sits on the player (no direction)
-    InterceptState s;
-    s.dist = rel.norm();
-    const geom::Vec2 vb = ball_vel.rotated(-phi);
-    const geom::Vec2 vp = player_vel.rotated(-phi);
-    const double a = geom::normalizeRad(body_rad - phi);
-    const double m = a < 0.0 ? -1.0 : 1.0;  // mirror y so alpha >= 0
-    s.alpha_rad = std::abs(a);
-    s.ball_vx = vb.x;
-    s.ball_vy = m * vb.y;
-    s.player_vx = vp.x;
-    s.player_vy = m * vp.y;
-    return s;
+    return encodeInFrame(interceptFrame(ball_pos, ball_vel, player_pos, player_vel), body_rad);
 }
 
 std::array<double, 6> normaliseInterceptState(const InterceptState& s, const InterceptStateRanges& r) {

@@ -28,7 +28,20 @@ struct InterceptStateRanges {
     double dist_max = 40.0;     ///< m
 };
 
-/// Encodes world-frame positions/velocities (player body in radians) into the 6-D state.
+/// The part of the encoding that does not read the body direction: the player-to-ball
+/// direction phi, the distance and both velocities rotated by -phi (not yet mirrored).
+struct InterceptFrame {
+    double phi = 0.0;
+    double dist = 0.0;
+    geom::Vec2 ball_vel, player_vel;
+};
+InterceptFrame interceptFrame(geom::Vec2 ball_pos, geom::Vec2 ball_vel, geom::Vec2 player_pos,
+                              geom::Vec2 player_vel);
+/// The 6-D state of a frame and a body direction (radians): alpha and the mirror in y.
+InterceptState encodeInFrame(const InterceptFrame& f, double body_rad);
+
+/// Encodes world-frame positions/velocities (player body in radians) into the 6-D state:
+/// encodeInFrame(interceptFrame(...), body_rad).
 InterceptState encodeInterceptState(geom::Vec2 ball_pos, geom::Vec2 ball_vel,
                                     geom::Vec2 player_pos, geom::Vec2 player_vel, double body_rad);
 

@@ -33,6 +33,16 @@ struct KinematicEstimate {
     geom::Vec2 aim;
 };
 
+/// The cycles the estimate looks ahead (100 = the episode limit).
+inline constexpr int kKinematicSteps = 100;
+
+/// The player's best-case controlled displacement after m cycles of dashing, m = 0..100: the
+/// part of the estimate that depends on the constants alone (a value function computes it once).
+struct KinematicTable {
+    std::array<double, kKinematicSteps + 1> control{};
+};
+KinematicTable kinematicTable(const KinematicParams& p);
+
 /// delay_cycles > 0: the same with the first dash `delay_cycles` cycles late (the player spends
 /// them turning; its drift goes on): where one or two turns cost the chance of an early catch.
 KinematicEstimate kinematicEstimate(const InterceptState& s, const KinematicParams& p,
@@ -45,6 +55,12 @@ inline constexpr int kMaxKinematicDelay = 2;
 /// kinematicEstimate(s, p, delay) exactly.
 std::array<KinematicEstimate, kMaxKinematicDelay + 1> kinematicEstimates(const InterceptState& s,
                                                                          const KinematicParams& p,
+                                                                         int count);
+
+/// The same with the table of p precomputed (tab == kinematicTable(p)).
+std::array<KinematicEstimate, kMaxKinematicDelay + 1> kinematicEstimates(const InterceptState& s,
+                                                                         const KinematicParams& p,
+                                                                         const KinematicTable& tab,
                                                                          int count);
 
 /// kinematicEstimate(s, p).cycles.

@@ -2,6 +2,8 @@
 #include "valuefn/mlp_value.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -14,8 +16,38 @@ using MatMap = Eigen::Map<Eigen::MatrixXd>;
 using CMatMap = Eigen::Map<const Eigen::MatrixXd>;
 using CVecMap = Eigen::Map<const Eigen::VectorXd>;
 
-inline double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 }  // namespace
+
+// exp(-z) by Cody-Waite range reduction (-z = n ln2 + r, |r| <= ln2/2) and Cephes' rational
+// approximation of exp(r) (Moshier, Cephes Math Library, exp.c; within about 1 ulp), scaled by
+// 2^n built from the exponent bits. Branch-free and without a library call, so the compiler
+// vectorises it across a layer's units (std::exp is a scalar call: it was two thirds of a
+// batched evaluation). Inputs beyond +-708 are clamped: the sigmoid is then 0 or 1 to within
+// 1e-307. (valuefn/CMakeLists.txt builds this file with -fno-trapping-math, without which GCC
+// does not if-convert the clamp and so does not vectorise the loop; it changes no value.)
+namespace {
+[[gnu::always_inline]] inline double sigmoid(double z) {
+    constexpr double kLog2e = 1.4426950408889634074;
+    constexpr double kLn2Hi = 6.93145751953125e-1, kLn2Lo = 1.42860682030941723212e-6;
+    constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: x + kRound rounds x to an integer
+    const double x = std::min(std::max(-z, -708.0), 708.0);
+    const double t = x * kLog2e + kRound;
+    const double n = t - kRound;
+    const double r = (x - n * kLn2Hi) - n * kLn2Lo;
+    const double rr = r * r;
+    const double p = r * ((1.26177193074810590878e-4 * rr + 3.02994407707441961300e-2) * rr +
+                          9.99999999999999999910e-1);
+    const double q = ((3.00198505138664455042e-6 * rr + 2.52448340349684104192e-3) * rr +
+                      2.27265548208155028766e-1) * rr + 2.00000000000000000009e0;
+    const double er = 1.0 + 2.0 * (p / (q - p));
+    // 2^n: t's low mantissa bits hold n (|n| <= 1022 here), moved into the exponent field.
+    const std::int64_t bits = std::bit_cast<std::int64_t>(t) - std::bit_cast<std::int64_t>(kRound);
+    const double scale = std::bit_cast<double>((bits + 1023) << 52);
+    return 1.0 / (1.0 + er * scale);
+}
+}  // namespace
+
+double mlpSigmoid(double z) { return sigmoid(z); }
 
 MlpValue::MlpValue(Config c) : cfg_(std::move(c)) {
     if (cfg_.layers.size() < 2) cfg_.layers = {6, 24, 1};
@@ -38,9 +70,69 @@ MlpValue::MlpValue(Config c) : cfg_(std::move(c)) {
     prev_grad_.assign(total, 0.0);
 }
 
+namespace {
+
+// The forward pass for C states at a time, activations stored unit-major (unit o of state c at
+// o * C + c). Every element is b[o] + W[o,0] * x0 + W[o,1] * x1 + ... summed in the order
+// i = 0, 1, ... and then the sigmoid, the same operations on the same doubles for any C, so a
+// state's value does not depend on the batch it is in. The kernels are also built for AVX2
+// where the compiler can (target_clones: chosen at load time; AVX2 without FMA, so no
+// contraction changes a rounding).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define RC2D_MLP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RC2D_MLP_CLONES
+#endif
+
+constexpr int kMaxWidth = 512;    // fromPayload's limit on a layer's width
+constexpr int kBatchCols = 8;     // states per pass of the batch kernel
+constexpr int kBatchWidth = 128;  // widest layer the batch kernel holds on the stack
+
+template <int C>
+[[gnu::always_inline]] inline void layerBody(const double* W, const double* b, int ni, int no,
+                                            const double* in, double* out, bool hidden) {
+    int o = 0;
+    for (; o + 4 <= no; o += 4) {  // four units at once: each input value is loaded once
+        double acc[4][C];
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < C; ++c) acc[r][c] = b[o + r];
+        for (int i = 0; i < ni; ++i) {
+            const double* w = W + static_cast<std::ptrdiff_t>(i) * no + o;  // column-major no x ni
+            const double* x = in + static_cast<std::ptrdiff_t>(i) * C;
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < C; ++c) acc[r][c] += w[r] * x[c];
+        }
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < C; ++c) out[(o + r) * C + c] = acc[r][c];
+    }
+    for (; o < no; ++o) {
+        double acc[C];
+        for (int c = 0; c < C; ++c) acc[c] = b[o];
+        for (int i = 0; i < ni; ++i) {
+            const double w = W[static_cast<std::ptrdiff_t>(i) * no + o];
+            for (int c = 0; c < C; ++c) acc[c] += w * in[i * C + c];
+        }
+        for (int c = 0; c < C; ++c) out[o * C + c] = acc[c];
+    }
+    if (hidden)
+        for (int k = 0; k < no * C; ++k) out[k] = sigmoid(out[k]);
+}
+
+RC2D_MLP_CLONES void layer1(const double* W, const double* b, int ni, int no, const double* in,
+                            double* out, bool hidden) {
+    layerBody<1>(W, b, ni, no, in, out, hidden);
+}
+
+RC2D_MLP_CLONES void layerBatch(const double* W, const double* b, int ni, int no,
+                                const double* in, double* out, bool hidden) {
+    layerBody<kBatchCols>(W, b, ni, no, in, out, hidden);
+}
+
+}  // namespace
+
 double MlpValue::evaluate(std::span<const double> x) const {
-    // Hot path of the greedy lookahead: raw loops over two small stack buffers, no allocation.
-    constexpr int kMaxWidth = 512;
+    // One state through the same kernel as evaluateBatch (C = 1); two stack buffers, no
+    // allocation.
     double buf_a[kMaxWidth], buf_b[kMaxWidth];
     const int in0 = cfg_.layers[0];
     for (int i = 0; i < in0; ++i) buf_a[i] = x[static_cast<std::size_t>(i)];
@@ -48,20 +140,40 @@ double MlpValue::evaluate(std::span<const double> x) const {
     double* out = buf_b;
     const std::size_t L = cfg_.layers.size() - 1;
     for (std::size_t l = 0; l < L; ++l) {
-        const int ni = cfg_.layers[l], no = cfg_.layers[l + 1];
-        const double* W = &params_[wOffset(l)];  // column-major no x ni
-        const double* b = &params_[bOffset(l)];
-        for (int o = 0; o < no; ++o) out[o] = b[o];
-        for (int i = 0; i < ni; ++i) {
-            const double xi = in[i];
-            const double* col = W + static_cast<std::ptrdiff_t>(i) * no;
-            for (int o = 0; o < no; ++o) out[o] += col[o] * xi;
-        }
-        if (l + 1 < L)
-            for (int o = 0; o < no; ++o) out[o] = sigmoid(out[o]);
+        layer1(&params_[wOffset(l)], &params_[bOffset(l)], cfg_.layers[l], cfg_.layers[l + 1], in,
+               out, l + 1 < L);
         std::swap(in, out);
     }
     return cfg_.output_offset + cfg_.output_scale * in[0];
+}
+
+void MlpValue::evaluateBatch(std::span<const double> xs, std::span<double> out) const {
+    const auto d = static_cast<std::size_t>(cfg_.layers[0]);
+    const std::size_t n = out.size();
+    if (*std::max_element(cfg_.layers.begin(), cfg_.layers.end()) > kBatchWidth) {
+        for (std::size_t r = 0; r < n; ++r) out[r] = evaluate(xs.subspan(r * d, d));
+        return;
+    }
+    double buf_a[kBatchWidth * kBatchCols], buf_b[kBatchWidth * kBatchCols];
+    const std::size_t L = cfg_.layers.size() - 1;
+    constexpr auto C = static_cast<std::size_t>(kBatchCols);
+    for (std::size_t r0 = 0; r0 < n; r0 += C) {
+        // A last, partial pass repeats its last state in the unused columns (their values are
+        // dropped; each column's arithmetic is independent of the others).
+        const std::size_t m = std::min(C, n - r0);
+        for (std::size_t c = 0; c < C; ++c) {
+            const std::size_t row = r0 + std::min(c, m - 1);
+            for (std::size_t i = 0; i < d; ++i) buf_a[i * C + c] = xs[row * d + i];
+        }
+        double* in = buf_a;
+        double* o = buf_b;
+        for (std::size_t l = 0; l < L; ++l) {
+            layerBatch(&params_[wOffset(l)], &params_[bOffset(l)], cfg_.layers[l],
+                       cfg_.layers[l + 1], in, o, l + 1 < L);
+            std::swap(in, o);
+        }
+        for (std::size_t c = 0; c < m; ++c) out[r0 + c] = cfg_.output_offset + cfg_.output_scale * in[c];
+    }
 }
 
 double MlpValue::chunkGradient(const Eigen::MatrixXd& Xt, const Eigen::VectorXd& yn,

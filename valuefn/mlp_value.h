@@ -9,6 +9,10 @@
 
 namespace rc2d::valuefn {
 
+/// The MLP's hidden activation 1 / (1 + exp(-z)), exp computed branch-free (vectorisable)
+/// to within a few ulp of std::exp; evaluation and training both use it.
+double mlpSigmoid(double z);
+
 /// A multi-layer perceptron in Eigen: logistic sigmoid hidden units, one linear output, the
 /// output rescaled as offset + scale*net so targets in cycles need no manual normalisation.
 /// Default shape 6-24-1 (the paper's). Batch fitting uses iRprop- (Igel & Huesken 2000: RPROP
@@ -34,6 +38,9 @@ public:
     std::string kind() const override { return "mlp"; }
     int inputDim() const override { return cfg_.layers.front(); }
     double evaluate(std::span<const double> x) const override;
+    /// Eight states per pass through each layer (each weight loaded once for all of them);
+    /// the same doubles as evaluate().
+    void evaluateBatch(std::span<const double> xs, std::span<double> out) const override;
     /// iRprop- batch fit for opt.epochs epochs; step sizes persist across calls (warm start).
     FitReport fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) override;
     /// One gradient step of size rate (default 0.01 if rate <= 0) on the squared error at x.

@@ -3,6 +3,11 @@
 
 namespace rc2d::valuefn {
 
+void ValueFunction::evaluateBatch(std::span<const double> xs, std::span<double> out) const {
+    const auto d = static_cast<std::size_t>(inputDim());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
+}
+
 double meanSquaredError(const ValueFunction& f, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
     if (X.rows() == 0) return 0.0;
     double sum = 0.0;

@@ -43,6 +43,13 @@ public:
     virtual int inputDim() const = 0;
     /// V(x); x.size() == inputDim(). Thread-safe for concurrent const calls.
     virtual double evaluate(std::span<const double> x) const = 0;
+    /// V at n = out.size() states at once: xs holds n rows of inputDim() values (row i starts
+    /// at xs[i * inputDim()]), out[i] gets exactly the double evaluate(row i) returns, whatever
+    /// n is and wherever the row sits in the batch. The greedy lookahead values all successors
+    /// of a decision in one call; an approximator with a faster batch path (the MLP: one
+    /// matrix product per layer for several states) overrides it; the default loops evaluate().
+    /// No allocation; thread-safe for concurrent const calls.
+    virtual void evaluateBatch(std::span<const double> xs, std::span<double> out) const;
     /// Batch fit to targets y (X: one sample per row). Returns the error before/after.
     virtual FitReport fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                           const FitOptions& opt) = 0;

@@ -99,6 +99,44 @@ double successorValue(const ph::Model& model, const SimState& next, const valuef
     return std::clamp(v.evaluate(x), 0.0, double(kInterceptHorizon));
 }
 
+void successorValues(const ph::Model& model, std::span<const SimState> next,
+                     const valuefn::ValueFunction& v, std::span<double> out) {
+    // The non-kickable states' encodings go to V in one batch call per chunk. The successors of
+    // all turns share the ball and the player's position and velocity, so they share the
+    // encoding's frame (an atan2, two rotations): it is recomputed only when those change.
+    constexpr std::size_t kChunk = kLookaheadChunk;
+    double rows[kChunk * 6], vals[kChunk];
+    std::size_t idx[kChunk];
+    valuefn::InterceptFrame frame;
+    std::array<geom::Vec2, 4> frame_key{};
+    bool have_frame = false;
+    for (std::size_t i0 = 0; i0 < next.size(); i0 += kChunk) {
+        const std::size_t m = std::min(kChunk, next.size() - i0);
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < m; ++k) {
+            const SimState& st = next[i0 + k];
+            if (st.kickable(model)) {
+                out[i0 + k] = 0.0;
+                continue;
+            }
+            const std::array<geom::Vec2, 4> key{st.ball.pos, st.ball.vel, st.self.pos, st.self.vel};
+            if (!have_frame || std::memcmp(key.data(), frame_key.data(), sizeof key) != 0) {
+                frame = valuefn::interceptFrame(st.ball.pos, st.ball.vel, st.self.pos, st.self.vel);
+                frame_key = key;
+                have_frame = true;
+            }
+            // encodeSim(st), with the shared frame
+            const auto x = valuefn::normaliseInterceptState(valuefn::encodeInFrame(frame, st.self.body_rad));
+            std::copy(x.begin(), x.end(), rows + n * 6);
+            idx[n++] = i0 + k;
+        }
+        if (n == 0) continue;
+        v.evaluateBatch(std::span<const double>(rows, n * 6), std::span<double>(vals, n));
+        for (std::size_t j = 0; j < n; ++j)
+            out[idx[j]] = std::clamp(vals[j], 0.0, double(kInterceptHorizon));
+    }
+}
+
 double actionValue(const ph::Model& noise_free, const SimState& s, const LearntAction& a,
                    const valuefn::ValueFunction& v, ph::Rng& rng) {
     SimState n = s;
@@ -106,18 +144,40 @@ double actionValue(const ph::Model& noise_free, const SimState& s, const LearntA
     return a.cost + successorValue(noise_free, n, v);
 }
 
+void actionValues(const ph::Model& noise_free, const SimState& s,
+                  std::span<const LearntAction> actions, const valuefn::ValueFunction& v,
+                  std::span<double> q) {
+    ph::Rng rng(0);  // the model is noise-free: never drawn from
+    constexpr std::size_t kChunk = kLookaheadChunk;
+    SimState next[kChunk];
+    double val[kChunk];
+    for (std::size_t i0 = 0; i0 < actions.size(); i0 += kChunk) {
+        const std::size_t m = std::min(kChunk, actions.size() - i0);
+        for (std::size_t k = 0; k < m; ++k) {
+            next[k] = s;
+            next[k].advance(noise_free, actions[i0 + k].command, rng);
+        }
+        successorValues(noise_free, std::span<const SimState>(next, m), v, std::span<double>(val, m));
+        for (std::size_t k = 0; k < m; ++k) q[i0 + k] = actions[i0 + k].cost + val[k];
+    }
+}
+
 double greedyLookahead(const ph::Model& noise_free, const SimState& s,
                        const valuefn::ValueFunction& v, const LearntActionConfig& cfg,
                        std::vector<LearntAction>& actions, int* best_index) {
     buildLearntActions(noise_free, s, cfg, actions);
-    ph::Rng rng(0);  // the model is noise-free: never drawn from
+    double q[kLookaheadChunk];
     double best = std::numeric_limits<double>::infinity();
     int arg = 0;
-    for (std::size_t i = 0; i < actions.size(); ++i) {
-        const double q = actionValue(noise_free, s, actions[i], v, rng);
-        if (q < best) {
-            best = q;
-            arg = static_cast<int>(i);
+    for (std::size_t i0 = 0; i0 < actions.size(); i0 += kLookaheadChunk) {
+        const std::size_t m = std::min(kLookaheadChunk, actions.size() - i0);
+        actionValues(noise_free, s, std::span<const LearntAction>(actions).subspan(i0, m), v,
+                     std::span<double>(q, m));
+        for (std::size_t k = 0; k < m; ++k) {
+            if (q[k] < best) {  // strict: the first of equal values wins
+                best = q[k];
+                arg = static_cast<int>(i0 + k);
+            }
         }
     }
     if (best_index) *best_index = arg;
@@ -141,13 +201,10 @@ double noisyLookahead(const ph::Model& noise_free, const ph::Model& world, const
                       const LearntNoiseConfig& noise, NoisyLookaheadScratch& sc, int* best_index) {
     auto& actions = sc.actions;
     buildLearntActions(noise_free, s, cfg, actions);
-    ph::Rng rng0(0);  // noise-free: never drawn from
     sc.q_nf.resize(actions.size());
     sc.order.resize(actions.size());
-    for (std::size_t i = 0; i < actions.size(); ++i) {
-        sc.q_nf[i] = actionValue(noise_free, s, actions[i], v, rng0);
-        sc.order[i] = static_cast<int>(i);
-    }
+    actionValues(noise_free, s, actions, v, sc.q_nf);
+    for (std::size_t i = 0; i < actions.size(); ++i) sc.order[i] = static_cast<int>(i);
     // The noise-free ranking; ties by index, so order[0] is greedyLookahead's argmin.
     const std::size_t m = noise.contenders > 0
                               ? std::min(actions.size(), static_cast<std::size_t>(noise.contenders))
@@ -165,17 +222,26 @@ double noisyLookahead(const ph::Model& noise_free, const ph::Model& world, const
     sc.streams.clear();
     for (int k = 0; k < k_n; ++k)
         sc.streams.emplace_back(ph::Rng::seedFor(base, static_cast<std::uint64_t>(k)));
+    sc.samples.resize(static_cast<std::size_t>(k_n));
+    sc.sample_values.resize(static_cast<std::size_t>(k_n));
     auto score = [&](const LearntAction& a) {
-        double sum = 0.0, sum2 = 0.0;
         for (int k = 0; k < k_n; ++k) {
             ph::Rng r = sc.streams[static_cast<std::size_t>(k)];
-            SimState n = s;
+            SimState& n = sc.samples[static_cast<std::size_t>(k)];
+            n = s;
             n.advance(world, a.command, r);
-            double val = 0.0;
-            if (noise.depth >= 2)
-                val = n.kickable(noise_free) ? 0.0 : greedyLookahead(noise_free, n, v, cfg, sc.inner);
-            else
-                val = successorValue(noise_free, n, v);
+        }
+        if (noise.depth >= 2) {
+            for (int k = 0; k < k_n; ++k) {
+                const SimState& n = sc.samples[static_cast<std::size_t>(k)];
+                sc.sample_values[static_cast<std::size_t>(k)] =
+                    n.kickable(noise_free) ? 0.0 : greedyLookahead(noise_free, n, v, cfg, sc.inner);
+            }
+        } else {
+            successorValues(noise_free, sc.samples, v, sc.sample_values);
+        }
+        double sum = 0.0, sum2 = 0.0;
+        for (const double val : sc.sample_values) {
             sum += val;
             sum2 += val * val;
         }

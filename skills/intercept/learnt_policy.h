@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,12 +64,26 @@ std::array<double, 6> encodeSim(const SimState& s);
 double successorValue(const physics::Model& model, const SimState& next,
                       const valuefn::ValueFunction& v);
 
+/// How many successors the lookahead values per batch call of V (stack buffers of this size).
+inline constexpr std::size_t kLookaheadChunk = 64;
+
+/// successorValue of every state in `next`, the non-kickable ones' V in batch calls
+/// (ValueFunction::evaluateBatch): out[i] is exactly successorValue(model, next[i], v).
+void successorValues(const physics::Model& model, std::span<const SimState> next,
+                     const valuefn::ValueFunction& v, std::span<double> out);
+
 /// Q(a) = cost(a) + successorValue(step(s, a)) through the noise-free model (rng is never
 /// drawn from; passed in so a caller's loop does not construct one per action).
 double actionValue(const physics::Model& noise_free, const SimState& s, const LearntAction& a,
                    const valuefn::ValueFunction& v, physics::Rng& rng);
 
-/// Greedy one-step lookahead: Q(a) = cost(a) + V(step(s, a)) through the noise-free model, the
+/// actionValue of every action (q.size() == actions.size()), the successors valued in batches:
+/// q[i] is exactly actionValue(noise_free, s, actions[i], v, rng).
+void actionValues(const physics::Model& noise_free, const SimState& s,
+                  std::span<const LearntAction> actions, const valuefn::ValueFunction& v,
+                  std::span<double> q);
+
+/// Greedy one-step lookahead (actionValues, the argmin): Q(a) = cost(a) + V(step(s, a)) through the noise-free model, the
 /// minimum over the actions. Returns min Q; best_index (optional) gets the argmin (first on
 /// ties, so the choice is deterministic). `actions` is scratch space (reused, no allocation
 /// once warm).
@@ -112,6 +127,8 @@ struct NoisyLookaheadScratch {
     std::vector<double> q_nf;
     std::vector<int> order;
     std::vector<physics::Rng> streams;
+    std::vector<SimState> samples;       ///< the K noisy successors of one action
+    std::vector<double> sample_values;   ///< their values
 };
 
 /// The lookahead under a noisy world: the noise-free Q of every action as in greedyLookahead,

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <variant>
 
 #include "valuefn/grid_value.h"
@@ -216,6 +217,50 @@ TEST(LearntNoise, NoisyLookaheadEqualsTheNoiseFreeOneWhenTheSuccessorsAreNoiseFr
             EXPECT_DOUBLE_EQ(qg, qn);
         }
     }
+}
+
+TEST(LearntPolicy, BatchedActionValuesAreTheOneAtATimeValuesOfTheShippedModel) {
+    // actionValues (successors valued in batches, shared frames and estimates) against
+    // actionValue one action at a time, bit for bit, with the shipped model on states with and
+    // without kickable successors; greedyLookahead's argmin is that of the one-at-a-time loop.
+    auto loaded = valuefn::loadValue(defaultLearntModelPath());
+    ASSERT_TRUE(loaded) << loaded.message();
+    const valuefn::ValueFunction& v = *loaded.value().value;
+    const auto nf = model();
+    auto states = someStates();
+    SimState near;  // ball 1.5 m ahead, rolling in: several successors are kickable
+    near.ball.pos = {1.5, 0.2};
+    near.ball.vel = {-0.3, 0.0};
+    states.push_back(near);
+    int kickable_seen = 0;
+    for (const auto& s : states) {
+        for (ActionSet set : {ActionSet::Classic, ActionSet::Modern}) {
+            LearntActionConfig cfg = aimedConfig();
+            cfg.turn_step_deg = 5.0;  // ~80 actions: more than one batch chunk
+            cfg.action_set = set;
+            std::vector<LearntAction> acts;
+            buildLearntActions(nf, s, cfg, acts);
+            std::vector<double> q(acts.size());
+            actionValues(nf, s, acts, v, q);
+            ph::Rng rng(0);
+            double best = std::numeric_limits<double>::infinity();
+            int arg = 0;
+            for (std::size_t i = 0; i < acts.size(); ++i) {
+                const double one = actionValue(nf, s, acts[i], v, rng);
+                EXPECT_EQ(q[i], one) << "action " << i;
+                kickable_seen += one == acts[i].cost;
+                if (one < best) {
+                    best = one;
+                    arg = static_cast<int>(i);
+                }
+            }
+            int ig = -1;
+            std::vector<LearntAction> scratch;
+            EXPECT_EQ(greedyLookahead(nf, s, v, cfg, scratch, &ig), best);
+            EXPECT_EQ(ig, arg);
+        }
+    }
+    EXPECT_GT(kickable_seen, 0);
 }
 
 TEST(LearntNoise, NoisyPathOnlyWhenTheWorldIsNoisy) {

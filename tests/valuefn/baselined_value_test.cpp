@@ -62,6 +62,32 @@ TEST(BaselinedValue, ElevenInputResidualsGetTheDelayedEstimatesToo) {
     EXPECT_EQ(back.value().value->evaluate(x), v.evaluate(x));
 }
 
+TEST(BaselinedValue, BatchGivesExactlyTheSingleStateValuesAlsoWhenStatesShareAllButTheBody) {
+    // Rows that differ only in the body angle x[5] (the lookahead's turn successors) share their
+    // kinematic estimates inside evaluateBatch; every value must still be evaluate()'s double.
+    for (int dim : {9, 11}) {
+        BaselinedValue v(KinematicParams{}, std::make_unique<MlpValue>(MlpValue::Config{
+                                                .layers = {dim, 40, 40, 1}, .output_scale = 3.0, .seed = 5}));
+        std::mt19937_64 g(7);
+        std::vector<double> xs;
+        for (int group = 0; group < 30; ++group) {  // 30 groups of 1..5 rows, 100+ rows in all
+            const auto base = randomState(g);
+            const int rows = 1 + group % 5;
+            for (int r = 0; r < rows; ++r) {
+                auto x = base;
+                x[5] = std::uniform_real_distribution<double>(0.0, 1.0)(g);
+                xs.insert(xs.end(), x.begin(), x.end());
+            }
+        }
+        const std::size_t n = xs.size() / 6;
+        ASSERT_GT(n, 64U);  // more than one internal chunk
+        std::vector<double> out(n);
+        v.evaluateBatch(xs, out);
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_EQ(out[i], v.evaluate(std::span<const double>(xs.data() + 6 * i, 6))) << "row " << i;
+    }
+}
+
 TEST(BaselinedValue, FitLearnsOnlyWhatTheBaselineMisses) {
     // Targets = baseline + 1 + 2 * alpha/pi: the residual has to learn a plane in one input.
     auto v = make();

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 namespace rc2d::valuefn {
 namespace {
 
@@ -14,6 +17,55 @@ InterceptState at(double dist, double bvx = 0, double bvy = 0, double pvx = 0, d
     s.player_vx = pvx;
     s.player_vy = pvy;
     return s;
+}
+
+/// The estimate by its definition, every cycle's gap computed (the shape of the code before the
+/// squared-distance shortcut and the control table): the truth for the fast version.
+KinematicEstimate everyGapEstimate(const InterceptState& s, const KinematicParams& p, int delay) {
+    geom::Vec2 ball{s.dist, 0.0}, ball_vel{s.ball_vx, s.ball_vy};
+    geom::Vec2 drift{0.0, 0.0}, drift_vel{s.player_vx, s.player_vy};
+    double gap_prev = s.dist - p.kickable_area;
+    if (gap_prev <= 0.0) return {0.0, ball};
+    double s_m = 0.0, sum_s = 0.0, decay_pow = 1.0;
+    for (int t = 1; t <= 100; ++t) {
+        ball = ball + ball_vel;
+        ball_vel = ball_vel * p.ball_decay;
+        drift = drift + drift_vel;
+        drift_vel = drift_vel * p.player_decay;
+        const double dist = (ball - drift).norm();
+        if (t > delay) {
+            s_m += decay_pow;
+            decay_pow *= p.player_decay;
+            sum_s += s_m;
+        }
+        const double control = std::min(p.dash_accel_max * sum_s, p.player_speed_max * std::max(0, t - delay));
+        const double gap = dist - p.kickable_area - control;
+        if (gap <= 0.0) return {(t - 1) + gap_prev / (gap_prev - gap), ball};
+        gap_prev = gap;
+    }
+    return {100.0, ball};
+}
+
+TEST(KinematicCycles, EqualsTheEveryGapDefinitionBitForBit) {
+    // Random states over the whole domain (and beyond: fast players), both public entry points
+    // and all three delays: the same doubles as computing every cycle's gap.
+    std::mt19937_64 g(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), d(0.0, 1.0);
+    KinematicParams p;
+    for (int i = 0; i < 20000; ++i) {
+        const InterceptState s = at(45.0 * d(g) * d(g), 3.0 * u(g), 3.0 * u(g), 0.8 * u(g), 0.8 * u(g));
+        if (i % 2) p.player_speed_max = 0.7 + 0.5 * d(g);
+        const auto e = kinematicEstimates(s, p, kMaxKinematicDelay + 1);
+        for (int delay = 0; delay <= kMaxKinematicDelay; ++delay) {
+            const auto ref = everyGapEstimate(s, p, delay);
+            const auto one = kinematicEstimate(s, p, delay);
+            const auto& all = e[static_cast<std::size_t>(delay)];
+            ASSERT_EQ(one.cycles, ref.cycles) << "state " << i << " delay " << delay;
+            ASSERT_EQ(all.cycles, ref.cycles) << "state " << i << " delay " << delay;
+            ASSERT_EQ(all.aim.x, ref.aim.x);
+            ASSERT_EQ(all.aim.y, ref.aim.y);
+        }
+    }
 }
 
 TEST(KinematicCycles, HandComputedStillBall) {

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <span>
+#include <vector>
 
 namespace rc2d::valuefn {
 namespace {
@@ -18,6 +20,41 @@ TEST(MlpValue, ForwardPassMatchesAHandComputedNet) {
     p = {0.5, -1.0, 0.25, 3.0, -0.5};
     const double h = 1.0 / (1.0 + std::exp(-(0.5 * 0.2 - 1.0 * 0.4 + 0.25)));
     EXPECT_NEAR(m.evaluate(std::array{0.2, 0.4}), 1.0 + 2.0 * (3.0 * h - 0.5), 1e-14);
+}
+
+TEST(MlpValue, SigmoidIsWithinAFewUlpOfTheLibraryExpAndSaturates) {
+    // The truth: 1 / (1 + std::exp(-z)) in long double (the library's exp, more precision).
+    double worst = 0.0;
+    for (double z = -60.0; z <= 60.0; z += 0.0137) {
+        const long double e = std::exp(-static_cast<long double>(z));
+        const double truth = static_cast<double>(1.0L / (1.0L + e));
+        worst = std::max(worst, std::abs(mlpSigmoid(z) - truth) / truth);
+    }
+    EXPECT_LT(worst, 8e-16);  // a few ulp
+    EXPECT_EQ(mlpSigmoid(0.0), 0.5);
+    EXPECT_EQ(mlpSigmoid(800.0), 1.0);   // beyond the clamp: still the right limit
+    EXPECT_LT(mlpSigmoid(-800.0), 1e-300);
+    EXPECT_GE(mlpSigmoid(-800.0), 0.0);
+}
+
+TEST(MlpValue, BatchGivesExactlyTheSingleStateValuesForAnyBatchSizeAndPosition) {
+    // 11-40-40-1 (the shipped residual's shape) and a narrow odd one: every batch size 1..21 and
+    // every position in it (the last, partial pass pads) gives evaluate()'s double, bit for bit.
+    for (const std::vector<int>& layers : {std::vector<int>{11, 40, 40, 1}, std::vector<int>{3, 5, 1}}) {
+        MlpValue m({.layers = layers, .output_offset = 0.5, .output_scale = 7.0, .seed = 4});
+        const auto d = static_cast<std::size_t>(layers[0]);
+        std::mt19937_64 g(2);
+        std::uniform_real_distribution<double> u(-0.5, 1.5);
+        std::vector<double> xs(21 * d);
+        for (double& x : xs) x = u(g);
+        for (std::size_t n = 1; n <= 21; ++n) {
+            std::vector<double> out(n, -1.0);
+            m.evaluateBatch(std::span<const double>(xs.data(), n * d), out);
+            for (std::size_t i = 0; i < n; ++i)
+                EXPECT_EQ(out[i], m.evaluate(std::span<const double>(xs.data() + i * d, d)))
+                    << "batch " << n << " row " << i;
+        }
+    }
 }
 
 TEST(MlpValue, GradientMatchesFiniteDifferences) {
