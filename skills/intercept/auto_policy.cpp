@@ -61,6 +61,49 @@ int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
     return rollout(nf, simStateOf(ctx), cfg_.horizon, rule, rng);
 }
 
+int AutoPolicy::memoCycles(InterceptPolicy& p, RolloutMemo& memo, const InterceptContext& ctx,
+                           int beat) {
+    const physics::Model& nf = nf_.of(*ctx.model);
+    const SimState s0 = simStateOf(ctx);
+    // Where the current state lies on the kept rollout (bit for bit), if it does.
+    std::size_t k = memo.states.size();
+    if (memo.model == &nf && memo.world == ctx.world && memo.action_set == ctx.action_set)
+        for (std::size_t j = 0; j < memo.states.size(); ++j)
+            if (sameState(memo.states[j], s0)) {
+                k = j;
+                break;
+            }
+    if (k == memo.states.size()) {  // a new rollout from here
+        p.reset();
+        memo.states.assign(1, s0);
+        memo.ended = s0.kickable(nf);
+        memo.model = &nf;
+        memo.world = ctx.world;
+        memo.action_set = ctx.action_set;
+        k = 0;
+    }
+    InterceptContext c = ctx;  // the context rolloutCycles gives the policy
+    c.model = &nf;
+    physics::Rng rng(0);  // the noise-free model never draws
+    const auto horizon = static_cast<std::size_t>(cfg_.horizon);
+    for (;;) {
+        const std::size_t steps = memo.states.size() - 1 - k;  // cycles played from s0
+        // InterceptEnv's rule: kickable at k <= horizon is a success, else the limit.
+        if (memo.ended) return steps <= horizon ? static_cast<int>(steps) : -1;
+        if (steps >= horizon) return -1;
+        // Needs more than steps + n cycles if the ball is out of reach for the next n.
+        if (beat > 0 &&
+            outOfReach(nf, memo.states.back(), beat - 1 - static_cast<int>(steps), reach_traj_, reach_))
+            return kCannotBeat;
+        SimState next = memo.states.back();
+        c.self = next.self;
+        c.ball = next.ball;
+        next.advance(nf, p.decide(c).command, rng);
+        memo.ended = next.kickable(nf);
+        memo.states.push_back(next);
+    }
+}
+
 double AutoPolicy::expectedCyclesUnderNoise(const physics::BodyCommand& cmd,
                                             const InterceptContext& ctx,
                                             const physics::Model& world) {
@@ -143,8 +186,15 @@ InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
     }
     const physics::Model& world = worldModelOf(ctx);
     if (cfg_.noise == AutoConfig::Noise::Model && hasMotionNoise(world)) return decideNoisy(ctx, world);
-    const int base = rolloutCycles(*base_roll_, ctx);
-    const int learnt = rolloutCycles(*learnt_roll_, ctx);
+    // Both rollouts, through the memo where the policy is stateless. The learnt one only has to
+    // tell whether it beats the base: it stops once outOfReach proves it needs base cycles or
+    // more (horizon + 1 when the base does not make it), which cannot change the choice.
+    const int base = base_roll_->isStateless() ? memoCycles(*base_roll_, base_memo_, ctx, 0)
+                                               : rolloutCycles(*base_roll_, ctx);
+    const int beat = base >= 0 ? base : cfg_.horizon + 1;
+    const int learnt = learnt_roll_->isStateless()
+                           ? memoCycles(*learnt_roll_, learnt_memo_, ctx, beat)
+                           : rolloutCycles(*learnt_roll_, ctx);
     // -1 = not within the horizon. Ties go to the model-based policy (known behaviour).
     const bool take_learnt = learnt >= 0 && (base < 0 || learnt < base);
     InterceptDecision d = take_learnt ? learnt_act_->decide(pc) : base_act_->decide(pc);

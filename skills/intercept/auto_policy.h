@@ -5,9 +5,11 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "skills/intercept/intercept_policy.h"
 #include "sim/physics/model.h"
+#include "skills/intercept/sim.h"
 
 namespace rc2d::skills {
 
@@ -78,6 +80,23 @@ public:
     const std::map<std::string, std::int64_t>& choices() const { return choices_; }
 
 private:
+    /// A candidate's noise-free rollout kept from earlier decisions: states[j + 1] is one
+    /// step of states[j] with the policy's command there (ended: states.back() is kickable).
+    /// For a stateless policy the rollout from any states[k] is the suffix from k, so a decision
+    /// on the path the last one predicted (the common case: the arbiter followed that
+    /// candidate, or both candidates gave the same command) costs no new rollout steps.
+    struct RolloutMemo {
+        std::vector<SimState> states;
+        bool ended = false;
+        const physics::Model* model = nullptr;  ///< the planning model and the rest of the
+        const physics::Model* world = nullptr;  ///< context the rollout's decisions saw
+        ActionSet action_set = ActionSet::Classic;
+    };
+    /// rolloutCycles(p, ctx) through the memo (p stateless): the cycles, -1 when not within the
+    /// horizon, or kCannotBeat when the rollout is proved to need `beat` or more cycles
+    /// (outOfReach; beat = 0: no such test, the exact answer).
+    int memoCycles(InterceptPolicy& p, RolloutMemo& memo, const InterceptContext& ctx, int beat);
+    static constexpr int kCannotBeat = -2;
     int rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx);
     InterceptDecision decideNoisy(const InterceptContext& ctx, const physics::Model& world);
 
@@ -87,6 +106,9 @@ private:
     std::string learnt_status_;
     std::map<std::string, std::int64_t> choices_;
     physics::NoiseFreeCache nf_;  ///< the planning model of the caller's model
+    RolloutMemo base_memo_, learnt_memo_;
+    std::vector<geom::Vec2> reach_traj_;  ///< outOfReach's scratch
+    std::vector<double> reach_;
 };
 
 /// Builds `auto` from factory options: base=mb|omni (default mb), model=<file> (default

@@ -60,6 +60,10 @@ public:
     virtual void reset() {}
     /// This cycle's body command.
     virtual InterceptDecision decide(const InterceptContext& ctx) = 0;
+    /// True when decide() is a function of its context alone (no state carried from one call
+    /// to the next, reset() irrelevant): a caller may then reuse a decision for the same
+    /// context, e.g. the suffix of an earlier rollout (auto's rollout memo).
+    virtual bool isStateless() const { return false; }
 };
 
 /// Whether `cmd` is a legal intercept command under the action set: no command, a turn or a

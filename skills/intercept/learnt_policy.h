@@ -163,6 +163,7 @@ public:
 
     std::string name() const override { return "learnt"; }
     InterceptDecision decide(const InterceptContext& ctx) override;
+    bool isStateless() const override { return true; }  ///< buffers only
 
     /// Under a noisy world (InterceptContext::world, else the context's model) with
     /// noise.samples > 0 the action comes from noisyLookahead; otherwise (and always in a

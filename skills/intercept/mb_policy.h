@@ -19,6 +19,7 @@ public:
         : tol_(tol), name_(std::move(name)) {}
     std::string name() const override { return name_; }
     InterceptDecision decide(const InterceptContext& ctx) override;
+    bool isStateless() const override { return true; }  ///< buffers only
 
 private:
     TurnTolerance tol_;

@@ -20,6 +20,7 @@ class OmniPolicy final : public InterceptPolicy {
 public:
     std::string name() const override { return "omni"; }
     InterceptDecision decide(const InterceptContext& ctx) override;
+    bool isStateless() const override { return true; }  ///< buffers only
 
 private:
     std::vector<geom::Vec2> traj_;

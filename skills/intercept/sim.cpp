@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "skills/intercept/sim.h"
 
+#include <bit>
+#include <cstdint>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -42,6 +45,28 @@ bool SimState::kickable(const ph::Model& model) const {
     return ph::ballKickable(model, ball, self);
 }
 
+bool sameState(const SimState& a, const SimState& b) {
+    // Field by field (memcmp of the structs would read their padding). A new field must be
+    // added here: on x86-64 the sizes below fail to compile until it is.
+#if defined(__x86_64__)
+    static_assert(sizeof(ph::BallState) == 56 && sizeof(ph::PlayerState) == 136);
+#endif
+    auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
+    auto same2 = [&](Vec2 x, Vec2 y) { return same(x.x, y.x) && same(x.y, y.y); };
+    const ph::BallState &p = a.ball, &q = b.ball;
+    const ph::PlayerState &u = a.self, &v = b.self;
+    return same2(p.pos, q.pos) && same2(p.vel, q.vel) && same2(p.accel, q.accel) &&
+           p.holder == q.holder && p.last_touch == q.last_touch && same2(u.pos, v.pos) &&
+           same2(u.vel, v.vel) && same2(u.accel, v.accel) && same(u.body_rad, v.body_rad) &&
+           same(u.neck_rad, v.neck_rad) && same(u.pending_body_rad, v.pending_body_rad) &&
+           same(u.pending_neck_rad, v.pending_neck_rad) && same(u.stamina, v.stamina) &&
+           same(u.effort, v.effort) && same(u.recovery, v.recovery) && same(u.capacity, v.capacity) &&
+           u.type_index == v.type_index && u.side == v.side && u.goalie == v.goalie &&
+           u.tackle_cycles == v.tackle_cycles && u.catch_ban == v.catch_ban &&
+           u.goalie_moves == v.goalie_moves && u.collided_ball == v.collided_ball &&
+           u.collided_player == v.collided_player && u.collided_post == v.collided_post;
+}
+
 SimState simStateOf(const InterceptContext& ctx) { return SimState{ctx.ball, ctx.self}; }
 
 void predictBall(const ph::Model& model, const ph::BallState& ball, int horizon,
@@ -75,6 +100,19 @@ void reachBoundTable(const ph::Model& model, const ph::PlayerState& self, int ho
         out[static_cast<std::size_t>(r)] = sum;
         u = std::min(vmax, decay * u + a);
     }
+}
+
+bool outOfReach(const ph::Model& model, const SimState& s, int cycles, std::vector<Vec2>& traj,
+                std::vector<double>& reach) {
+    if (cycles <= 0) return true;
+    predictBall(model, s.ball, cycles, traj);
+    reachBoundTable(model, s.self, cycles, reach);
+    const double r_kick = skills::kickableArea(model, s.self);
+    for (int t = 1; t <= cycles; ++t) {
+        const auto tt = static_cast<std::size_t>(t);
+        if (!((traj[tt] - s.self.pos).norm() - r_kick > reach[tt])) return false;
+    }
+    return true;
 }
 
 double reachBound(const ph::Model& model, const ph::PlayerState& self, int r) {

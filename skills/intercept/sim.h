@@ -32,6 +32,10 @@ struct SimState {
     bool kickable(const physics::Model& model) const;
 };
 
+/// True when every field of a and b has the same bits (doubles compared as bits: -0.0 and 0.0
+/// differ, a NaN equals itself), i.e. any deterministic computation gives the same on both.
+bool sameState(const SimState& a, const SimState& b);
+
 /// The state a policy sees, as a SimState.
 SimState simStateOf(const InterceptContext& ctx);
 
@@ -51,6 +55,13 @@ double reachBound(const physics::Model& model, const physics::PlayerState& self,
 /// Table form of reachBound: out[r] for r = 0..horizon.
 void reachBoundTable(const physics::Model& model, const physics::PlayerState& self, int horizon,
                      std::vector<double>& out);
+
+/// True when no command sequence can make the ball kickable at any of the next `cycles`
+/// cycles from `s`: at every t = 1..cycles the ball's predicted position is farther from the
+/// player than the kickable area plus reachBound(t) (MbPolicy's skip test). Admissible, so a
+/// rollout from `s` needs more than `cycles` cycles. Scratch buffers reused.
+bool outOfReach(const physics::Model& model, const SimState& s, int cycles,
+                std::vector<geom::Vec2>& traj, std::vector<double>& reach);
 
 /// How the turn-or-dash rule picks its angle tolerance.
 struct TurnTolerance {

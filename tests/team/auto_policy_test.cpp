@@ -10,6 +10,7 @@
 #include "skills/intercept/auto_policy.h"
 #include "skills/intercept/intercept_factory.h"
 #include "skills/intercept/intercept_env.h"
+#include "skills/intercept/learnt_policy.h"
 
 namespace rc2d::skills {
 namespace {
@@ -112,6 +113,49 @@ TEST(AutoPolicy, NeverWorseThanTheBetterCandidateNoiseFree) {
         }
     }
     EXPECT_GT(checked, 10);
+}
+
+TEST(AutoPolicy, RolloutMemoAndEarlyStopGiveTheDefinitionsDecisions) {
+    // The arbiter keeps its rollouts between cycles and stops the learnt one once it cannot beat
+    // the base. The truth here is the rule itself: every cycle both candidates rolled out afresh
+    // (up to 60 cycles), the learnt command only when it arrives strictly sooner, the chosen
+    // rollout's cycles as the prediction. mb and the shipped model, whole episodes.
+    const auto m = noiseFreeModel();
+    auto load = [] {
+        auto p = LearntPolicy::fromFile(defaultLearntModelPath());
+        EXPECT_TRUE(p) << p.message();
+        return std::move(p.value());
+    };
+    AutoPolicy a(makeInterceptPolicy("mb"), makeInterceptPolicy("mb"), load(), load());
+    auto mb = makeInterceptPolicy("mb");
+    auto learnt = load();
+    int cycles = 0, learnt_taken = 0;
+    for (double x : {-12.0, 6.0, 15.0}) {
+        for (double vy : {-0.8, 0.1, 0.9}) {
+            for (double body : {0.0, 2.5}) {
+                auto ctx = contextFor(m, {x, 4.0}, {-0.6, vy}, body);
+                a.reset();
+                physics::Rng rng(0);
+                SimState s = simStateOf(ctx);
+                for (int k = 0; k < 60 && !s.kickable(m); ++k, ++cycles) {
+                    ctx.self = s.self;
+                    ctx.ball = s.ball;
+                    const int c_mb = episode(*mb, ctx, 60);
+                    const int c_l = episode(*learnt, ctx, 60);
+                    const bool take = c_l >= 0 && (c_mb < 0 || c_l < c_mb);
+                    learnt_taken += take;
+                    const auto want = take ? learnt->decide(ctx) : mb->decide(ctx);
+                    const auto got = a.decide(ctx);
+                    ASSERT_EQ(got.command, want.command) << "x=" << x << " vy=" << vy << " cycle " << k;
+                    const int c = take ? c_l : c_mb;
+                    if (c >= 0) EXPECT_EQ(got.predicted_cycles, c);
+                    s.advance(m, got.command, rng);
+                }
+            }
+        }
+    }
+    EXPECT_GT(cycles, 100);
+    EXPECT_GT(learnt_taken, 0);  // both branches of the rule are exercised
 }
 
 // The server's default noise (player_rand 0.1, ball_rand 0.05, kick_rand 0.1).
