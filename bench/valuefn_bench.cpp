@@ -4,6 +4,7 @@
 // ("Training speed").
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <random>
@@ -41,6 +42,21 @@ std::unique_ptr<vf::MlpValue> mlp(std::vector<int> layers) {
 void BM_Mlp_6_24_1(benchmark::State& s) { evaluations(s, *mlp({6, 24, 1})); }
 void BM_Baselined_9_40_40_1(benchmark::State& s) {
     evaluations(s, vf::BaselinedValue(vf::KinematicParams{}, mlp({9, 40, 40, 1})));
+}
+/// evaluateBatch over 64 random states per call (items = states): the lookahead's batch path.
+void BM_Baselined_11_40_40_1_Batch64(benchmark::State& state) {
+    const vf::BaselinedValue v(vf::KinematicParams{}, mlp({11, 40, 40, 1}));
+    const auto x = inputs();
+    std::vector<double> rows(64 * 6);
+    std::array<double, 64> out{};
+    std::size_t i = 0;
+    for (auto _ : state) {
+        for (std::size_t k = 0; k < 64; ++k) std::copy(x[(i + k) & 4095].begin(), x[(i + k) & 4095].end(), rows.begin() + static_cast<std::ptrdiff_t>(6 * k));
+        i += 64;
+        v.evaluateBatch(rows, out);
+        benchmark::DoNotOptimize(out);
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 64);
 }
 void BM_KinematicEstimateOnly(benchmark::State& state) {
     const auto x = inputs();
@@ -88,6 +104,7 @@ void BM_FitEpoch_Baselined_9_40_40_1(benchmark::State& s) {
 
 BENCHMARK(BM_Mlp_6_24_1);
 BENCHMARK(BM_Baselined_9_40_40_1);
+BENCHMARK(BM_Baselined_11_40_40_1_Batch64);
 BENCHMARK(BM_KinematicEstimateOnly);
 BENCHMARK(BM_Grid_5120_Cell);
 BENCHMARK(BM_Grid_620928_Cell);

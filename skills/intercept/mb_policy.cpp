@@ -3,6 +3,8 @@
 
 #include "skills/intercept/intercept_env.h"
 
+#include <algorithm>
+
 namespace rc2d::skills {
 
 InterceptDecision MbPolicy::decide(const InterceptContext& ctx) {
@@ -10,13 +12,21 @@ InterceptDecision MbPolicy::decide(const InterceptContext& ctx) {
     const SimState s0 = simStateOf(ctx);
     if (s0.kickable(model)) return {physics::NoCommand{}, 0};
     const int horizon = kInterceptHorizon;
-    predictBall(model, ctx.ball, horizon, traj_);
-    reachBoundTable(model, ctx.self, horizon, reach_);
+    // The ball's path and the reach bound first only for the cycles most intercepts need, all
+    // `horizon` when the search goes on (the same iterations, so the same doubles).
+    int known = std::min(horizon, kFirstCycles);
+    predictBall(model, ctx.ball, known, traj_);
+    reachBoundTable(model, ctx.self, known, reach_);
     const double r_kick = kickableArea(model, ctx.self);
     physics::Rng rng(0);  // the planning model is noise-free: never drawn from
 
     bool reachable_so_far = false;
     for (int t = 1; t <= horizon; ++t) {
+        if (t > known) {
+            known = horizon;
+            predictBall(model, ctx.ball, known, traj_);
+            reachBoundTable(model, ctx.self, known, reach_);
+        }
         // Skip t while the ball is out of reach at every cycle up to t (admissible bound):
         // no rule, however aimed, can make it kickable that early.
         const auto tt = static_cast<std::size_t>(t);
@@ -32,7 +42,8 @@ InterceptDecision MbPolicy::decide(const InterceptContext& ctx) {
                               rng);
         if (n >= 0) return {turnOrDash(model, ctx.self, target, tol_), n};
     }
-    // Nothing reachable within the horizon: run for the ball's last predicted position.
+    // Nothing reachable within the horizon (known == horizon here): run for the ball's last
+    // predicted position.
     return {turnOrDash(model, ctx.self, traj_.back(), tol_), std::nullopt};
 }
 

@@ -22,6 +22,9 @@ public:
     bool isStateless() const override { return true; }  ///< buffers only
 
 private:
+    /// Cycles of ball path predicted before the search needs more (most intercepts of the
+    /// benchmark take fewer; a prediction of all 100 cycles was most of a decision's time).
+    static constexpr int kFirstCycles = 32;
     TurnTolerance tol_;
     std::string name_;
     std::vector<geom::Vec2> traj_;  // reused buffers: no allocation per call after the first
