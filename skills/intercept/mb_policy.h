@@ -19,8 +19,12 @@ public:
         : tol_(tol), name_(std::move(name)) {}
     std::string name() const override { return name_; }
     InterceptDecision decide(const InterceptContext& ctx) override;
+    bool isStateless() const override { return true; }  ///< buffers only
 
 private:
+    /// Cycles of ball path predicted before the search needs more (most intercepts of the
+    /// benchmark take fewer; a prediction of all 100 cycles was most of a decision's time).
+    static constexpr int kFirstCycles = 32;
     TurnTolerance tol_;
     std::string name_;
     std::vector<geom::Vec2> traj_;  // reused buffers: no allocation per call after the first
