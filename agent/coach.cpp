@@ -9,17 +9,11 @@
 #include "net/protocol/parser.h"
 #include "net/protocol/trainer_parser.h"
 #include "net/udp/udp_client.h"
+#include "sim/result/overloaded.h"
 
 namespace rc2d::agent {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 
 // The warnings OnlineCoach::change_player_type answers a substitution with.

@@ -7,19 +7,13 @@
 #include "net/protocol/commands.h"
 #include "net/protocol/parser.h"
 #include "net/udp/udp_client.h"
+#include "sim/result/overloaded.h"
 
 namespace rc2d::agent {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 
 double msSince(Clock::time_point t) {

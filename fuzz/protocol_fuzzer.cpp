@@ -18,8 +18,8 @@ void check(bool ok) {
     if (!ok) std::abort();
 }
 
-void checkError(const rc2d::net::ParseError& e, std::size_t size) {
-    check(e.pos <= size);
+void checkError(const rc2d::Error& e, std::size_t size) {
+    check(e.pos.has_value() && *e.pos <= size);
     check(!e.message.empty());
 }
 
@@ -33,14 +33,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!msg.ok()) checkError(msg.error(), size);
 
     See see;
-    if (auto e = parseSeeInto(text, see)) checkError(*e, size);
+    if (const auto e = parseSeeInto(text, see); !e) checkError(e.error(), size);
     SenseBody sb;
-    if (auto e = parseSenseBodyInto(text, sb)) checkError(*e, size);
+    if (const auto e = parseSenseBodyInto(text, sb); !e) checkError(e.error(), size);
     (void)parseRefereeMessage(text);
 
     rc2d::params::ServerParams sp;
     const auto rep = rc2d::params::parseServerParamMessage(text, sp);
-    if (!rep.ok) check(rep.error_pos <= size);
+    if (!rep) check(rep.error().pos.has_value() && *rep.error().pos <= size);
 
     for (auto grammar : {CommandGrammar::Player, CommandGrammar::InitPort}) {
         const auto cmds = parseCommands(text, grammar);

@@ -86,8 +86,8 @@ std::vector<std::uint8_t> readAll(const std::string& path) {
 }
 
 void writeTextAtomic(const std::string& path, const std::string& text) {
-    const std::string err = valuefn::writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
-    if (!err.empty()) throw std::runtime_error(err);
+    const auto st = valuefn::writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    if (!st) throw std::runtime_error(st.message());
 }
 
 json curveToJson(const CurvePoint& p) {
@@ -306,8 +306,8 @@ void Trainer::writeCheckpoint() {
     const fs::path dir(opt_.out_dir);
     const std::string vname = ckptName(st_.iteration, "value");
     const std::string bname = ckptName(st_.iteration, "buffer");
-    std::string err = valuefn::saveValue((dir / vname).string(), *v_, metadata());
-    if (!err.empty()) throw std::runtime_error(err);
+    auto st = valuefn::saveValue((dir / vname).string(), *v_, metadata());
+    if (!st) throw std::runtime_error(st.message());
     valuefn::ByteWriter w;
     for (char c : kBufferMagic) w.put<char>(c);
     w.put<std::uint64_t>(buffer_.size());
@@ -325,8 +325,8 @@ void Trainer::writeCheckpoint() {
     }
     w.put<std::uint64_t>(sampler_->weakNext());
     w.put<std::uint32_t>(valuefn::crc32Of(w.bytes().data(), w.bytes().size()));
-    err = valuefn::writeFileAtomic((dir / bname).string(), w.bytes());
-    if (!err.empty()) throw std::runtime_error(err);
+    st = valuefn::writeFileAtomic((dir / bname).string(), w.bytes());
+    if (!st) throw std::runtime_error(st.message());
 
     json j;
     j["version"] = 1;
@@ -546,9 +546,9 @@ bool Trainer::iterate() {
         if (p.eval_mean < st_.best_eval - 1e-9) {
             st_.best_eval = p.eval_mean;
             st_.best_iteration = st_.iteration;
-            const std::string err = valuefn::saveValue(
+            const auto st = valuefn::saveValue(
                 (fs::path(opt_.out_dir) / "model_best.rc2dv").string(), *v_, metadata());
-            if (!err.empty()) throw std::runtime_error(err);
+            if (!st) throw std::runtime_error(st.message());
             // Adaptive shaping: each improvement makes turning dearer (up to max_factor).
             if (cfg_.shaping)
                 st_.turn_cost_factor = std::min(cfg_.shaping_max, st_.turn_cost_factor * cfg_.shaping_growth);
@@ -609,9 +609,9 @@ int Trainer::run() {
     if (opt_.progress && isatty(2)) std::fprintf(stderr, "\n");
     if (interrupted_) return 0;
     if (st_.episodes >= cfg_.episodes) {
-        const std::string err = valuefn::saveValue(
+        const auto st = valuefn::saveValue(
             (fs::path(opt_.out_dir) / "model_final.rc2dv").string(), *v_, metadata());
-        if (!err.empty()) throw std::runtime_error(err);
+        if (!st) throw std::runtime_error(st.message());
     }
     return 0;
 }

@@ -108,21 +108,14 @@ struct GameLog {
     std::vector<LogMessage> messages;
 };
 
-/// A reader result: everything read up to the first problem, and the problem if there was one.
-template <typename T>
-struct ReadResult {
-    T value;
-    std::optional<LogError> error;
-    bool ok() const { return !error.has_value(); }
-};
-
 /// Reads a game log (ULG4, ULG5 or ULG6; gzip or plain) from path. On a malformed or truncated
 /// line it stops there and returns the frames before it plus an error naming the line.
-ReadResult<GameLog> readGameLog(const std::string& path);
+/// `out` holds everything read up to the first problem; the Status names the file and line.
+Status readGameLog(const std::string& path, GameLog& out);
 
 /// Parses one (show ...) line of a game log of the given version into frame (time, ball,
 /// players; mode/score/stoppage are left to the caller). Returns an error message with the
 /// column on failure.
-std::optional<std::string> parseShowLine(std::string_view line, int version, Frame& frame);
+Status parseShowLine(std::string_view line, int version, Frame& frame);
 
 }  // namespace rc2d::replay

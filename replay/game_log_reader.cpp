@@ -23,14 +23,14 @@ const PlayerFrame* Frame::find(physics::Side side, int unum) const {
 
 namespace {
 
-std::string at(const sexp::Cursor& c, std::string_view what) {
-    return std::string(what) + " at column " + std::to_string(c.pos() + 1);
+Error at(const sexp::Cursor& c, std::string_view what) {
+    return Error(std::string(what) + " at column " + std::to_string(c.pos() + 1));
 }
 
 std::optional<physics::Side> sideOf(std::string_view s) {
     if (s == "l") return physics::Side::Left;
     if (s == "r") return physics::Side::Right;
-    return std::nullopt;
+    return {};
 }
 
 // Reads n numbers into out[0..n).
@@ -43,7 +43,7 @@ bool numbers(sexp::Cursor& c, double* out, int n) {
     return true;
 }
 
-std::optional<std::string> parsePlayer(sexp::Cursor& c, int version, PlayerFrame& p) {
+Status parsePlayer(sexp::Cursor& c, int version, PlayerFrame& p) {
     // "(" already consumed by the caller; next is "(l 1)".
     if (!c.consume('(')) return at(c, "expected '(' before the player id");
     const auto side = c.tryWord();
@@ -123,12 +123,12 @@ std::optional<std::string> parsePlayer(sexp::Cursor& c, int version, PlayerFrame
     if (!seen_stamina) return at(c, "player without (s ...) stamina");
     if (!seen_counts) return at(c, "player without (c ...) counts");
     if (!c.consume(')')) return at(c, "expected ')' closing the player");
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace
 
-std::optional<std::string> parseShowLine(std::string_view line, int version, Frame& frame) {
+Status parseShowLine(std::string_view line, int version, Frame& frame) {
     sexp::Cursor c(line);
     if (!c.consume('(')) return at(c, "expected '('");
     const auto tag = c.tryWord();
@@ -149,19 +149,19 @@ std::optional<std::string> parseShowLine(std::string_view line, int version, Fra
     frame.players.clear();
     while (c.consume('(')) {
         PlayerFrame p;
-        if (auto err = parsePlayer(c, version, p)) return err;
+        if (auto st = parsePlayer(c, version, p); !st) return st;
         frame.players.push_back(p);
     }
     if (!c.consume(')')) return at(c, "expected ')' closing the show");
     if (!c.finished()) return at(c, "unexpected text after the show");
-    return std::nullopt;
+    return {};
 }
 
 namespace {
 
-// Handles one non-show line; returns an error message or nullopt.
-std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, PlayMode& mode,
-                                          int& score_l, int& score_r) {
+// Handles one non-show line.
+Status parseOtherLine(std::string_view line, GameLog& log, PlayMode& mode, int& score_l,
+                      int& score_r) {
     sexp::Cursor c(line);
     if (!c.consume('(')) return at(c, "expected '('");
     const auto tag = c.tryWord();
@@ -194,54 +194,47 @@ std::optional<std::string> parseOtherLine(std::string_view line, GameLog& log, P
         log.messages.push_back({static_cast<int>(*t), static_cast<int>(*board), std::string(*text)});
     } else if (*tag == "server_param") {
         const auto rep = params::parseServerParamMessage(line, log.server);
-        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
+        if (!rep) return Error(rep.message() + " at column " + std::to_string(rep.error().pos.value_or(0) + 1));
         log.has_server_param = true;
-        return std::nullopt;
+        return {};
     } else if (*tag == "player_param") {
         const auto rep = params::parsePlayerParamMessage(line, log.player_params);
-        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
-        return std::nullopt;
+        if (!rep) return Error(rep.message() + " at column " + std::to_string(rep.error().pos.value_or(0) + 1));
+        return {};
     } else if (*tag == "player_type") {
         params::PlayerType type;
         const auto rep = params::parsePlayerTypeMessage(line, type);
-        if (!rep.ok) return rep.error + " at column " + std::to_string(rep.error_pos + 1);
-        if (type.id < 0 || type.id > 63) return std::string("player_type id out of range");
+        if (!rep) return Error(rep.message() + " at column " + std::to_string(rep.error().pos.value_or(0) + 1));
+        if (type.id < 0 || type.id > 63) return Error("player_type id out of range");
         if (log.types.size() <= static_cast<std::size_t>(type.id)) {
             log.types.resize(static_cast<std::size_t>(type.id) + 1);
         }
         log.types[static_cast<std::size_t>(type.id)] = type;
-        return std::nullopt;
+        return {};
     } else {
         // Lines a newer server might add (e.g. team_graphic): skip, but they must be balanced.
         sexp::Cursor whole(line);
         if (!whole.skipItem() || !whole.finished()) return at(whole, "unbalanced brackets");
-        return std::nullopt;
+        return {};
     }
     if (!c.consume(')')) return at(c, "expected ')' closing the line");
     if (!c.finished()) return at(c, "unexpected text after the line");
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace
 
-ReadResult<GameLog> readGameLog(const std::string& path) {
-    ReadResult<GameLog> result;
-    GameLog& log = result.value;
+Status readGameLog(const std::string& path, GameLog& log) {
+    log = GameLog{};
     LineSource src(path);
-    if (!src.ok()) {
-        result.error = src.error();
-        return result;
-    }
+    if (!src.ok()) return src.error()->inFile(path);
     std::string line;
-    if (!src.next(line)) {
-        result.error = src.error() ? src.error() : LogError{0, "empty file"};
-        return result;
-    }
+    if (!src.next(line)) return (src.error() ? *src.error() : Error("empty file")).inFile(path);
     if (line.size() != 4 || line.compare(0, 3, "ULG") != 0 || line[3] < '4' || line[3] > '6') {
         // v1-v3 are binary; JSON logs (version -1) are not supported either.
-        result.error = LogError{1, "not a text game log of version 4, 5 or 6 (first line '" +
-                                       line.substr(0, 16) + "')"};
-        return result;
+        return Error::atLine(1, "not a text game log of version 4, 5 or 6 (first line '" +
+                                    line.substr(0, 16) + "')")
+            .inFile(path);
     }
     log.version = line[3] - '0';
     PlayMode mode = PlayMode::Unknown;
@@ -250,10 +243,8 @@ ReadResult<GameLog> readGameLog(const std::string& path) {
         if (line.empty()) continue;
         if (line.compare(0, 6, "(show ") == 0) {
             Frame f;
-            if (auto err = parseShowLine(line, log.version, f)) {
-                result.error = LogError{src.lineNumber(), *err};
-                return result;
-            }
+            if (auto st = parseShowLine(line, log.version, f); !st)
+                return Error::atLine(src.lineNumber(), st.message()).inFile(path);
             f.line = src.lineNumber();
             f.mode = mode;
             f.score_l = score_l;
@@ -261,23 +252,22 @@ ReadResult<GameLog> readGameLog(const std::string& path) {
             if (!log.frames.empty()) {
                 const Frame& prev = log.frames.back();
                 if (f.time < prev.time) {
-                    result.error = LogError{src.lineNumber(),
-                                            "show time " + std::to_string(f.time) +
-                                                " goes back from " + std::to_string(prev.time)};
-                    return result;
+                    return Error::atLine(src.lineNumber(), "show time " + std::to_string(f.time) +
+                                                               " goes back from " +
+                                                               std::to_string(prev.time))
+                        .inFile(path);
                 }
                 // Shows are written every step except before_kick_off; during stoppages the
                 // time stands still, so the k-th show of a time is stoppage cycle k.
                 f.stoppage = f.time == prev.time ? prev.stoppage + 1 : 0;
             }
             log.frames.push_back(std::move(f));
-        } else if (auto err = parseOtherLine(line, log, mode, score_l, score_r)) {
-            result.error = LogError{src.lineNumber(), *err};
-            return result;
+        } else if (auto st = parseOtherLine(line, log, mode, score_l, score_r); !st) {
+            return Error::atLine(src.lineNumber(), st.message()).inFile(path);
         }
     }
-    if (src.error()) result.error = src.error();
-    return result;
+    if (src.error()) return src.error()->inFile(path);
+    return {};
 }
 
 }  // namespace rc2d::replay

@@ -7,11 +7,6 @@
 
 namespace rc2d::replay {
 
-std::string LogError::describe(const std::string& file) const {
-    if (line == 0) return file + ": " + message;
-    return file + ":" + std::to_string(line) + ": " + message;
-}
-
 struct LineSource::Impl {
     gzFile file = nullptr;
     std::array<char, 1 << 16> buf{};
@@ -21,7 +16,7 @@ LineSource::LineSource(const std::string& path) : impl_(std::make_unique<Impl>()
     // gzopen reads plain files transparently, so one code path serves .rcg and .rcg.gz.
     impl_->file = gzopen(path.c_str(), "rb");
     if (impl_->file == nullptr) {
-        error_ = LogError{0, "cannot open file"};
+        error_ = Error("cannot open file");
         return;
     }
     gzbuffer(impl_->file, 1 << 17);
@@ -55,7 +50,7 @@ bool LineSource::next(std::string& line) {
                                          ? "truncated gzip stream"
                                          : std::string("gzip read error: ") + msg;
             // The partial line before the error is not trustworthy: drop it.
-            error_ = LogError{line_no_ + 1, what + " (input ends inside this line)"};
+            error_ = Error::atLine(line_no_ + 1, what + " (input ends inside this line)");
             return false;
         }
     }

@@ -6,16 +6,15 @@
 #include <optional>
 #include <string>
 
+#include "sim/result/result.h"
+
 namespace rc2d::replay {
 
-/// Where a log stopped being readable: the 1-based line number and what was wrong. Readers
-/// return it next to everything they read before that line.
-struct LogError {
-    std::size_t line = 0;  ///< 1-based; 0 = the file itself (cannot open, empty)
-    std::string message;
-    /// "FILE:LINE: message" style text for the user.
-    std::string describe(const std::string& file) const;
-};
+/// Where a log stopped being readable is the project's Error (sim/result): the 1-based line
+/// and what was wrong (no line: the file itself, e.g. cannot open). Readers return it next to
+/// everything they read before that line.
+using rc2d::Error;
+using rc2d::Status;
 
 /// Reads a text file line by line, gzip-compressed or plain (zlib detects which). A gzip
 /// stream that ends early is reported as an error after the last complete line, so a
@@ -34,13 +33,13 @@ public:
     /// 1-based number of the line last returned by next().
     std::size_t lineNumber() const { return line_no_; }
     /// A read error (open failure, corrupt or truncated gzip stream), if any.
-    const std::optional<LogError>& error() const { return error_; }
+    const std::optional<Error>& error() const { return error_; }
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::size_t line_no_ = 0;
-    std::optional<LogError> error_;
+    std::optional<Error> error_;
 };
 
 }  // namespace rc2d::replay

@@ -57,7 +57,7 @@ struct TextLog {
 /// time goes backwards, stops the reader there with an error naming the line; everything
 /// before is kept. Commands a client got wrong are counted in unparsed, not errors. An empty
 /// file is an error (line 0).
-ReadResult<TextLog> readTextLog(const std::string& path);
+Status readTextLog(const std::string& path, TextLog& out);
 
 /// Parses one client message "(dash 100)(turn_neck 30)(done)" into out (appending).
 void parsePlayerMessage(std::string_view msg, PlayerCycleCommands& out);

@@ -105,39 +105,31 @@ bool parseStamp(std::string_view line, int& time, int& stoppage, std::string_vie
 
 }  // namespace
 
-ReadResult<TextLog> readTextLog(const std::string& path) {
-    ReadResult<TextLog> result;
-    TextLog& log = result.value;
+Status readTextLog(const std::string& path, TextLog& log) {
+    log = TextLog{};
     LineSource src(path);
-    if (!src.ok()) {
-        result.error = src.error();
-        return result;
-    }
+    if (!src.ok()) return src.error()->inFile(path);
     std::string line;
     while (src.next(line)) {
         if (line.empty()) continue;
         int time = 0, stoppage = 0;
         std::string_view body;
         if (!parseStamp(line, time, stoppage, body)) {
-            result.error = LogError{src.lineNumber(),
-                                    "expected 'TIME,STOPPAGE<TAB>...' at the start of the line"};
-            return result;
+            return Error::atLine(src.lineNumber(), "expected 'TIME,STOPPAGE<TAB>...' at the start of the line").inFile(path);
         }
         if (!log.cycles.empty()) {
             const auto& last = log.cycles.back();
             if (std::pair{time, stoppage} < std::pair{last.time, last.stoppage}) {
-                result.error = LogError{src.lineNumber(), "time " + std::to_string(time) + "," +
+                return Error::atLine(src.lineNumber(), "time " + std::to_string(time) + "," +
                                                               std::to_string(stoppage) +
-                                                              " goes back"};
-                return result;
+                                                              " goes back").inFile(path);
             }
         }
         constexpr std::string_view kRecv = "Recv ";
         if (body.substr(0, 9) == "(referee ") {
             const auto end = body.rfind(')');
             if (end == std::string_view::npos || end < 9) {
-                result.error = LogError{src.lineNumber(), "unterminated (referee ...)"};
-                return result;
+                return Error::atLine(src.lineNumber(), "unterminated (referee ...)").inFile(path);
             }
             log.referee.push_back({time, stoppage, std::string(body.substr(9, end - 9))});
             continue;
@@ -148,8 +140,7 @@ ReadResult<TextLog> readTextLog(const std::string& path) {
         }
         const auto colon = body.find(": ");
         if (colon == std::string_view::npos) {
-            result.error = LogError{src.lineNumber(), "expected 'Recv NAME: MESSAGE'"};
-            return result;
+            return Error::atLine(src.lineNumber(), "expected 'Recv NAME: MESSAGE'").inFile(path);
         }
         const std::string_view name = body.substr(kRecv.size(), colon - kRecv.size());
         const auto us = name.rfind('_');
@@ -180,9 +171,9 @@ ReadResult<TextLog> readTextLog(const std::string& path) {
         parsePlayerMessage(body.substr(colon + 2), *it);
         ++log.player_lines;
     }
-    if (src.error()) result.error = src.error();
-    else if (src.lineNumber() == 0) result.error = LogError{0, "empty file"};
-    return result;
+    if (src.error()) return src.error()->inFile(path);
+    if (src.lineNumber() == 0) return Error("empty file").inFile(path);
+    return {};
 }
 
 }  // namespace rc2d::replay

@@ -114,9 +114,9 @@ WaitResult TrainerLink::waitThink(std::chrono::milliseconds timeout) {
 void TrainerLink::handle(std::string_view text) {
     if (text.rfind("(see_global ", 0) == 0) {
         // Hot path: one per cycle, parsed into the kept struct.
-        if (auto err = net::parseSeeGlobalInto(text, see_)) {
+        if (const auto st = net::parseSeeGlobalInto(text, see_); !st) {
             has_see_ = false;
-            noteError("unparsed see_global: " + err->describe());
+            noteError("unparsed see_global: " + st.error().describe());
         } else {
             has_see_ = true;
         }

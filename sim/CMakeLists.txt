@@ -3,6 +3,7 @@
 # reader, parameters, the forward model, the pitch table, and the real-server trace reader.
 # Nothing here includes net/ or the belief.
 add_subdirectory(geom)
+add_subdirectory(result)
 add_subdirectory(check)
 add_subdirectory(sexp)
 add_subdirectory(params)

@@ -102,22 +102,22 @@ Result<std::unique_ptr<ValueFunction>> decodePayload(const std::string& kind, By
     return out;
 }
 
-std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+Status writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) return "cannot open " + tmp + " for writing";
+        if (!f) return Error("cannot open " + tmp + " for writing");
         f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
         f.flush();
-        if (!f) return "write to " + tmp + " failed";
+        if (!f) return Error("write to " + tmp + " failed");
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) return "rename " + tmp + " -> " + path + " failed: " + ec.message();
+    if (ec) return Error("rename " + tmp + " -> " + path + " failed: " + ec.message());
     return {};
 }
 
-std::string saveValue(const std::string& path, const ValueFunction& f, const std::string& metadata) {
+Status saveValue(const std::string& path, const ValueFunction& f, const std::string& metadata) {
     return writeFileAtomic(path, encodeValue(f, metadata));
 }
 

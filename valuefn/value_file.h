@@ -35,11 +35,10 @@ std::vector<std::uint8_t> encodeValue(const ValueFunction& f, const std::string&
 /// Parses bytes written by encodeValue.
 Result<LoadedValue> decodeValue(const std::vector<std::uint8_t>& bytes);
 
-/// Writes atomically: to "<path>.tmp", flushed, then renamed over path. Returns an error text
-/// (empty on success).
-std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
-/// Saves f atomically (see writeFileAtomic); empty string on success, else the error.
-std::string saveValue(const std::string& path, const ValueFunction& f, const std::string& metadata);
+/// Writes atomically: to "<path>.tmp", flushed, then renamed over path.
+Status writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+/// Saves f atomically (see writeFileAtomic).
+Status saveValue(const std::string& path, const ValueFunction& f, const std::string& metadata);
 /// Loads a value file; errors name the file and the problem.
 Result<LoadedValue> loadValue(const std::string& path);
 

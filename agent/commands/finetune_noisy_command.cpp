@@ -54,9 +54,9 @@ std::function<int()> setupFinetune(CLI::App& app) {
                                  std::to_string(a->cfg.contenders) + " rollouts " +
                                  std::to_string(a->cfg.label_rollouts) + " epochs " +
                                  std::to_string(a->cfg.epochs) + ")";
-        const std::string err =
+        const auto saved =
             rc2d::valuefn::saveValue(a->out, *loaded.value().value, rc2d::skills::learntMetadata(actions.value(), note));
-        if (!err.empty()) return ag::fail("finetune-noisy", err, 1);
+        if (!saved) return ag::fail("finetune-noisy", saved.message(), 1);
         std::cout << "wrote " << a->out << ": " << rep.states << " labelled states, label mean "
                   << rep.label_mean << " cycles, fit mse " << rep.initial_mse << " -> " << rep.final_mse
                   << ", " << wall << " s\n";

@@ -59,49 +59,48 @@ int runReplay(const ReplayArgs& a) {
         report.open(a.report);
         if (!report) return fail("replay", "cannot write " + a.report);
     }
-    auto game = readGameLog(a.rcg);
-    if (game.error) {
+    GameLog game;
+    if (const auto st = readGameLog(a.rcg, game); !st) {
         // A log cut short (a crash, a copy in progress) is refused unless asked for: a report
         // over part of a match must not pass for the whole.
-        if (game.value.frames.empty()) return fail("replay", game.error->describe(a.rcg));
+        if (game.frames.empty()) return fail("replay", st.error().describe());
         if (!a.allow_partial)
-            return fail("replay", game.error->describe(a.rcg) + "; only " +
-                                      std::to_string(game.value.frames.size()) +
+            return fail("replay", st.error().describe() + "; only " +
+                                      std::to_string(game.frames.size()) +
                                       " frames could be read (--allow-partial to replay them)");
-        warn("replay", game.error->describe(a.rcg) + "; --allow-partial: continuing with the " +
-                           std::to_string(game.value.frames.size()) + " frames read before that line");
-    } else if (game.value.frames.empty()) {
+        warn("replay", st.error().describe() + "; --allow-partial: continuing with the " +
+                           std::to_string(game.frames.size()) + " frames read before that line");
+    } else if (game.frames.empty()) {
         return fail("replay", a.rcg + ": no (show ...) frames in the game log");
     }
     ReportSource src;
     src.rcg_path = a.rcg;
     src.min_ball_speed = a.min_ball_speed;
-    ReadResult<TextLog> text;
+    TextLog text;
     if (!a.rcl.empty()) {
-        text = readTextLog(a.rcl);
-        if (text.error) {
-            if (text.value.player_lines == 0) return fail("replay", text.error->describe(a.rcl));
+        if (const auto st = readTextLog(a.rcl, text); !st) {
+            if (text.player_lines == 0) return fail("replay", st.error().describe());
             if (!a.allow_partial)
-                return fail("replay", text.error->describe(a.rcl) + "; only " +
-                                          std::to_string(text.value.cycles.size()) +
+                return fail("replay", st.error().describe() + "; only " +
+                                          std::to_string(text.cycles.size()) +
                                           " cycles could be read (--allow-partial to use them)");
-            warn("replay", text.error->describe(a.rcl) + "; --allow-partial: continuing with the " +
-                               std::to_string(text.value.cycles.size()) + " cycles read before that line");
-        } else if (text.value.player_lines == 0) {
+            warn("replay", st.error().describe() + "; --allow-partial: continuing with the " +
+                               std::to_string(text.cycles.size()) + " cycles read before that line");
+        } else if (text.player_lines == 0) {
             return fail("replay", a.rcl + ": no player commands ('TIME,STOPPAGE<TAB>Recv TEAM_UNUM: ...' lines) "
                                   "in the text log");
         }
         src.rcl_path = a.rcl;
-        src.rcl_player_lines = text.value.player_lines;
+        src.rcl_player_lines = text.player_lines;
     }
     const double read_s = secondsSince(t0);
-    const rc2d::physics::Model model = modelFromLog(game.value);
+    const rc2d::physics::Model model = modelFromLog(game);
     ExtractionOptions eo;
     eo.min_ball_speed = a.min_ball_speed;
-    const auto situations = extractSituations(game.value, eo);
+    const auto situations = extractSituations(game, eo);
 
     std::ostringstream out;
-    writeReportHeader(out, game.value, src, situations);
+    writeReportHeader(out, game, src, situations);
     if (!a.skill.empty()) {
 #ifdef RC2D_REPLAY_WITH_SKILLS
         SkillReplayOptions so;
@@ -115,15 +114,15 @@ int runReplay(const ReplayArgs& a) {
         so.max_cycles = a.max_cycles;
         so.threads = a.threads;
         const auto ts = std::chrono::steady_clock::now();
-        const auto results = replaySkill(game.value, situations, model, so);
-        writeSkillSection(out, game.value, situations, results, so, secondsSince(ts));
+        const auto results = replaySkill(game, situations, model, so);
+        writeSkillSection(out, game, situations, results, so, secondsSince(ts));
 #else
         return fail("replay", "this build has no skills/learning layer, --skill unavailable");
 #endif
     }
     if (!a.rcl.empty()) {
         const auto tf = std::chrono::steady_clock::now();
-        const FidelityReport fid = measureOneStepFidelity(game.value, text.value, model);
+        const FidelityReport fid = measureOneStepFidelity(game, text, model);
         writeFidelitySection(out, fid);
         std::cerr << "rc2d replay: fidelity check " << secondsSince(tf) << " s\n";
     }
@@ -140,7 +139,7 @@ int runReplay(const ReplayArgs& a) {
         if (line.rfind("### ", 0) == 0) per_situation = line == "### per situation";
         if (!per_situation || a.report.empty()) std::cout << rc2d::agent::printable(line, 1 << 20) << '\n';
     }
-    std::cerr << "rc2d replay: " << game.value.frames.size() << " frames, " << situations.size()
+    std::cerr << "rc2d replay: " << game.frames.size() << " frames, " << situations.size()
               << " situations; reading " << read_s << " s, total " << secondsSince(t0) << " s\n";
     return 0;
 }

@@ -24,21 +24,17 @@ struct Options {
     std::uint64_t seed = 1;
 };
 
-/// "FILE:LINE: message", or "FILE: message" for an error about the whole file.
-std::string describe(const std::string& path, const rc2d::trace::Error& e) {
-    return path + (e.line > 0 ? ":" + std::to_string(e.line) : std::string()) + ": " + e.message;
-}
-
 int runSimcheck(const Options& o) {
     using namespace rc2d::trace;
     using rc2d::agent::fail;
     auto loaded = loadTrace(o.trace);
-    if (auto* e = std::get_if<Error>(&loaded)) return fail("simcheck", describe(o.trace, *e));
-    const Trace& trace = std::get<Trace>(loaded);
+    // "FILE:LINE: message", or "FILE: message" for an error about the whole file.
+    if (!loaded) return fail("simcheck", loaded.error().inFile(o.trace).describe());
+    const Trace& trace = *loaded;
     const std::string hs_path = o.handshake.empty() ? handshakePathFor(o.trace) : o.handshake;
     auto hs = loadHandshake(hs_path);
-    if (auto* e = std::get_if<Error>(&hs)) return fail("simcheck", describe(hs_path, *e));
-    const Handshake& h = std::get<Handshake>(hs);
+    if (!hs) return fail("simcheck", hs.error().inFile(hs_path).describe());
+    const Handshake& h = *hs;
     for (const auto& r : trace.records) {
         auto known = [&](int type) { return type >= 0 && static_cast<std::size_t>(type) < h.types.size(); };
         bool ok = known(r.before.player.type);

@@ -27,9 +27,8 @@ int runSolocheck(const Options& o) {
     Model model = Model::withDefaultType(rc2d::params::ServerParams::v19Defaults());
     if (!o.handshake.empty()) {
         auto hs = rc2d::trace::loadHandshake(o.handshake);
-        if (auto* e = std::get_if<rc2d::trace::Error>(&hs))
-            return rc2d::agent::fail("solocheck", o.handshake + ": " + e->message);
-        const auto& h = std::get<rc2d::trace::Handshake>(hs);
+        if (!hs) return rc2d::agent::fail("solocheck", hs.error().inFile(o.handshake).describe());
+        const auto& h = *hs;
         model = Model::withTypes(h.server, h.types);
     }
     if (o.noise == "off") model = model.noiseFree();

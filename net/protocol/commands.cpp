@@ -10,19 +10,13 @@
 
 #include "net/protocol/message_parsers.h"
 #include "sim/physics/command_parser.h"
+#include "sim/result/overloaded.h"
 
 namespace rc2d::net {
 namespace {
 
 using physics::readCommandInt;
 using physics::readCommandNumber;
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void appendNumber(std::string& out, double v) {
     if (!std::isfinite(v)) v = 0.0;
@@ -436,12 +430,12 @@ std::string serializeCommands(const physics::PlayerCommands& commands) {
     return s;
 }
 
-ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGrammar grammar) {
+Result<std::vector<Command>> parseCommands(std::string_view text, CommandGrammar grammar) {
     sexp::Cursor c(sexp::trimMessage(text));
     std::vector<Command> out;
     c.skipSpace();
     if (c.atEnd()) {
-        return ParseError{0, "empty command text"};
+        return rc2d::Error::at(0, "empty command text");
     }
     while (!c.atEnd()) {
         Command cmd;
@@ -452,7 +446,7 @@ ParseResult<std::vector<Command>> parseCommands(std::string_view text, CommandGr
     return out;
 }
 
-ParseResult<Command> parseCommand(std::string_view text, CommandGrammar grammar) {
+Result<Command> parseCommand(std::string_view text, CommandGrammar grammar) {
     sexp::Cursor c(sexp::trimMessage(text));
     Command cmd;
     if (!parseOne(c, cmd, grammar) || !c.expectEnd()) return detail::errorOf(c, "malformed command");

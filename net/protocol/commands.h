@@ -139,10 +139,10 @@ enum class CommandGrammar : std::uint8_t { Player, InitPort };
 /// Parses one command text as the server's grammar would (for tests, replay and scripted
 /// peers). Returns an error for anything the server answers with (error illegal_command_form),
 /// and also for overflowing numbers such as 1e400 (the server takes them as inf).
-ParseResult<Command> parseCommand(std::string_view text,
+Result<Command> parseCommand(std::string_view text,
                                   CommandGrammar grammar = CommandGrammar::Player);
 /// Parses a whole datagram of commands ("(dash 50)(turn 30)"), in order.
-ParseResult<std::vector<Command>> parseCommands(std::string_view text,
+Result<std::vector<Command>> parseCommands(std::string_view text,
                                                 CommandGrammar grammar = CommandGrammar::Player);
 
 }  // namespace rc2d::net

@@ -18,39 +18,17 @@
 #include "sim/params/server_params.h"
 #include "sim/physics/play_mode.h"
 #include "sim/physics/state.h"
+#include "sim/result/result.h"
 
 namespace rc2d::net {
 
 // ---------------------------------------------------------------------------------------------
-// Result type (no exceptions in the cycle loop)
+// Results (no exceptions in the cycle loop): parsers return the project's Result (sim/result),
+// whose rc2d::Error names the byte offset into the message text (0-based) and what was
+// expected there. (net::Error is the server's (error ...) message.)
 
-/// A parse failure: byte offset into the message text (0-based) and what was expected there.
-struct ParseError {
-    std::size_t pos = 0;
-    std::string message;
-    /// "at byte N: message", for logs.
-    std::string describe() const;
-};
-
-/// Either a value or a ParseError. Small expected-like type.
-template <typename T>
-class ParseResult {
-public:
-    ParseResult(T value) : v_(std::move(value)) {}            // NOLINT(implicit)
-    ParseResult(ParseError error) : v_(std::move(error)) {}   // NOLINT(implicit)
-    bool ok() const { return v_.index() == 0; }
-    explicit operator bool() const { return ok(); }
-    T& value() { return std::get<0>(v_); }
-    const T& value() const { return std::get<0>(v_); }
-    T& operator*() { return value(); }
-    const T& operator*() const { return value(); }
-    T* operator->() { return &value(); }
-    const T* operator->() const { return &value(); }
-    const ParseError& error() const { return std::get<1>(v_); }
-
-private:
-    std::variant<T, ParseError> v_;
-};
+using rc2d::Result;
+using rc2d::Status;
 
 // ---------------------------------------------------------------------------------------------
 // Common enums

@@ -154,10 +154,11 @@ bool parseHear(sexp::Cursor& c, Hear& m) {
 }  // namespace
 
 bool parseParamsMessage(sexp::Cursor& c, std::string_view head, ServerMessage& out) {
-    params::ParamParseReport r;
+    params::ParamParseResult r = params::ParamKeys{};
     auto take = [&](auto& msg) {
-        msg.key_count = r.key_count;
-        for (auto& u : r.unknown) msg.unknown.emplace_back(std::move(u.name), std::move(u.value));
+        if (!r) return;
+        msg.key_count = r->key_count;
+        for (auto& u : r->unknown) msg.unknown.emplace_back(std::move(u.name), std::move(u.value));
     };
     if (head == "server_param") {
         ServerParamMsg m;
@@ -175,7 +176,7 @@ bool parseParamsMessage(sexp::Cursor& c, std::string_view head, ServerMessage& o
         take(m);
         out = std::move(m);
     }
-    if (!r.ok) return c.fail(r.error_pos, r.error);
+    if (!r) return c.fail(r.error().pos.value_or(c.pos()), r.message());
     c.setPos(c.text().size());
     return true;
 }
@@ -231,38 +232,30 @@ bool parseBody(sexp::Cursor& c, std::string_view head, ServerMessage& out) {
 
 }  // namespace detail
 
-ParseResult<ServerMessage> parseServerMessage(std::string_view text) {
-    sexp::Cursor c(sexp::trimMessage(text));
-    ServerMessage out;
-    if (!c.expect('(')) return detail::errorOf(c, "malformed message");
-    c.skipSpace();
-    const std::size_t at = c.tokenPos();
-    const std::string_view head = c.word();
-    if (head.empty()) {
-        c.fail(at, "expected a message head");
-        return detail::errorOf(c, "malformed message");
-    }
-    if (!detail::parseBody(c, head, out) || !c.expectEnd()) return detail::errorOf(c, "malformed message");
-    return out;
+Result<ServerMessage> parseServerMessage(std::string_view text) {
+    return detail::parseMessageFrame<ServerMessage>(
+        text, [](sexp::Cursor& c, std::string_view head, ServerMessage& out) {
+            return detail::parseBody(c, head, out);
+        });
 }
 
-std::optional<ParseError> parseSeeInto(std::string_view text, See& out) {
+Status parseSeeInto(std::string_view text, See& out) {
     sexp::Cursor c(sexp::trimMessage(text));
     out.landmarks.clear();
     out.players.clear();
     out.lines.clear();
     out.ball.reset();
     if (c.expect('(') && c.expectKeyword("see") && detail::parseSeeBody(c, out) && c.expectEnd())
-        return std::nullopt;
+        return {};
     return detail::errorOf(c, "malformed message");
 }
 
-std::optional<ParseError> parseSenseBodyInto(std::string_view text, SenseBody& out) {
+Status parseSenseBodyInto(std::string_view text, SenseBody& out) {
     sexp::Cursor c(sexp::trimMessage(text));
     out = SenseBody{};
     if (c.expect('(') && c.expectKeyword("sense_body") && detail::parseSenseBodyBody(c, out) &&
         c.expectEnd())
-        return std::nullopt;
+        return {};
     return detail::errorOf(c, "malformed message");
 }
 

@@ -3,7 +3,7 @@
 
 // Parsing of server -> player messages. Pure, no exceptions, no allocation beyond the result.
 // Every function accepts the datagram text with or without its trailing NUL and trailing
-// whitespace/newlines; anything malformed yields a ParseError naming the byte position.
+// whitespace/newlines; anything malformed yields an Error naming the byte position.
 
 #include <string_view>
 
@@ -12,13 +12,13 @@
 namespace rc2d::net {
 
 /// Parses any message a v19 (or older, v7+) player/goalie receives; dispatches on the head.
-ParseResult<ServerMessage> parseServerMessage(std::string_view text);
+Result<ServerMessage> parseServerMessage(std::string_view text);
 
 /// Parses a (see ...) message into `out`, reusing its vectors' capacity (hot path). Returns
 /// an error on malformed input; `out` is then unspecified.
-std::optional<ParseError> parseSeeInto(std::string_view text, See& out);
+Status parseSeeInto(std::string_view text, See& out);
 /// Parses a (sense_body ...) message into `out`.
-std::optional<ParseError> parseSenseBodyInto(std::string_view text, SenseBody& out);
+Status parseSenseBodyInto(std::string_view text, SenseBody& out);
 
 /// Splits a referee message text ("goal_l_1", "yellow_card_r_5", "kick_off_l") into parts.
 RefereeMessage parseRefereeMessage(std::string_view text);

@@ -31,10 +31,6 @@ int toInt(std::string_view s) {
 
 }  // namespace
 
-std::string ParseError::describe() const {
-    return "at byte " + std::to_string(pos) + ": " + message;
-}
-
 RefereeMessage parseRefereeMessage(std::string_view text) {
     using Kind = RefereeMessage::Kind;
     RefereeMessage r;

@@ -193,28 +193,20 @@ bool parseTrainerBody(sexp::Cursor& c, std::string_view head, TrainerMessage& ou
 }  // namespace
 }  // namespace detail
 
-ParseResult<TrainerMessage> parseTrainerMessage(std::string_view text) {
-    sexp::Cursor c(sexp::trimMessage(text));
-    TrainerMessage out;
-    if (!c.expect('(')) return detail::errorOf(c, "malformed message");
-    c.skipSpace();
-    const std::size_t at = c.tokenPos();
-    const std::string_view head = c.word();
-    if (head.empty()) {
-        c.fail(at, "expected a message head");
-        return detail::errorOf(c, "malformed message");
-    }
-    if (!detail::parseTrainerBody(c, head, out) || !c.expectEnd()) return detail::errorOf(c, "malformed message");
-    return out;
+Result<TrainerMessage> parseTrainerMessage(std::string_view text) {
+    return detail::parseMessageFrame<TrainerMessage>(
+        text, [](sexp::Cursor& c, std::string_view head, TrainerMessage& out) {
+            return detail::parseTrainerBody(c, head, out);
+        });
 }
 
-std::optional<ParseError> parseSeeGlobalInto(std::string_view text, SeeGlobal& out) {
+Status parseSeeGlobalInto(std::string_view text, SeeGlobal& out) {
     sexp::Cursor c(sexp::trimMessage(text));
     out.players.clear();
     out.has_ball = false;
     if (c.expect('(') && c.expectKeyword("see_global") && c.integer(out.time, "time") &&
         detail::parseSeeGlobalObjects(c, out) && c.expectEnd())
-        return std::nullopt;
+        return {};
     return detail::errorOf(c, "malformed message");
 }
 

@@ -13,9 +13,9 @@ namespace rc2d::net {
 
 /// Parses any message a trainer receives: (init ok), the parameter messages, see_global, hear,
 /// think, ok/error/warning replies.
-ParseResult<TrainerMessage> parseTrainerMessage(std::string_view text);
+Result<TrainerMessage> parseTrainerMessage(std::string_view text);
 
 /// Parses a (see_global ...) message into `out`, reusing its vector (hot path: one per cycle).
-std::optional<ParseError> parseSeeGlobalInto(std::string_view text, SeeGlobal& out);
+Status parseSeeGlobalInto(std::string_view text, SeeGlobal& out);
 
 }  // namespace rc2d::net

@@ -44,18 +44,12 @@ bool assign(const ParamEntry<Struct>& e, std::string_view value, Struct& out) {
         e.member);
 }
 
-ParamParseReport failure(std::size_t pos, std::string message) {
-    ParamParseReport r;
-    r.ok = false;
-    r.error_pos = pos;
-    r.error = std::move(message);
-    return r;
-}
+Error failure(std::size_t pos, std::string message) { return Error::at(pos, std::move(message)); }
 
 template <typename Struct>
-ParamParseReport parseBody(std::string_view text, std::size_t offset,
+ParamParseResult parseBody(std::string_view text, std::size_t offset,
                            const std::vector<ParamEntry<Struct>>& table, Struct& out) {
-    ParamParseReport r;
+    ParamKeys r;
     sexp::Cursor c(text);
     c.setPos(offset);
     while (true) {
@@ -95,7 +89,7 @@ ParamParseReport parseBody(std::string_view text, std::size_t offset,
 }
 
 template <typename Struct>
-ParamParseReport parseMessage(std::string_view text, std::string_view head,
+ParamParseResult parseMessage(std::string_view text, std::string_view head,
                               const std::vector<ParamEntry<Struct>>& table, Struct& out) {
     // A datagram's trailing NUL and newline are not part of the message.
     const std::string_view t = sexp::trimMessage(text);
@@ -150,24 +144,24 @@ std::string formatParamDouble(double value) {
     return std::string(buf, len > 0 ? static_cast<std::size_t>(len) : 0);
 }
 
-ParamParseReport parseServerParamMessage(std::string_view text, ServerParams& out) {
+ParamParseResult parseServerParamMessage(std::string_view text, ServerParams& out) {
     return parseMessage(text, "server_param", serverParamTable(), out);
 }
-ParamParseReport parsePlayerParamMessage(std::string_view text, PlayerParams& out) {
+ParamParseResult parsePlayerParamMessage(std::string_view text, PlayerParams& out) {
     return parseMessage(text, "player_param", playerParamTable(), out);
 }
-ParamParseReport parsePlayerTypeMessage(std::string_view text, PlayerType& out) {
+ParamParseResult parsePlayerTypeMessage(std::string_view text, PlayerType& out) {
     return parseMessage(text, "player_type", playerTypeTable(), out);
 }
-ParamParseReport parseServerParamBody(std::string_view text, std::size_t offset,
+ParamParseResult parseServerParamBody(std::string_view text, std::size_t offset,
                                       ServerParams& out) {
     return parseBody(text, offset, serverParamTable(), out);
 }
-ParamParseReport parsePlayerParamBody(std::string_view text, std::size_t offset,
+ParamParseResult parsePlayerParamBody(std::string_view text, std::size_t offset,
                                       PlayerParams& out) {
     return parseBody(text, offset, playerParamTable(), out);
 }
-ParamParseReport parsePlayerTypeBody(std::string_view text, std::size_t offset,
+ParamParseResult parsePlayerTypeBody(std::string_view text, std::size_t offset,
                                      PlayerType& out) {
     return parseBody(text, offset, playerTypeTable(), out);
 }

@@ -15,6 +15,7 @@
 #include "sim/params/player_params.h"
 #include "sim/params/player_type.h"
 #include "sim/params/server_params.h"
+#include "sim/result/result.h"
 
 namespace rc2d::params {
 
@@ -25,28 +26,27 @@ struct UnknownParam {
     std::size_t pos = 0;  ///< byte offset of the key
 };
 
-/// Outcome of parsing one parameter message.
-struct ParamParseReport {
-    bool ok = true;                    ///< false on a syntax error (then `error*` are set)
-    std::size_t error_pos = 0;         ///< byte offset of the syntax error
-    std::string error;                 ///< what was expected there
+/// What a parameter message held. A syntax error is the Result's Error instead, with the byte
+/// offset of the problem and what was expected there.
+struct ParamKeys {
     std::size_t key_count = 0;         ///< (key value) groups seen
     std::vector<UnknownParam> unknown;  ///< keys not in the table (not fatal)
     std::vector<std::string> known_keys;  ///< known keys in message order
 };
+using ParamParseResult = Result<ParamKeys>;
 
 /// Parses "(server_param (k v)...)" into `out` (keys absent from the message keep their value).
-ParamParseReport parseServerParamMessage(std::string_view text, ServerParams& out);
+ParamParseResult parseServerParamMessage(std::string_view text, ServerParams& out);
 /// Parses "(player_param (k v)...)" into `out`.
-ParamParseReport parsePlayerParamMessage(std::string_view text, PlayerParams& out);
+ParamParseResult parsePlayerParamMessage(std::string_view text, PlayerParams& out);
 /// Parses "(player_type (k v)...)" into `out`.
-ParamParseReport parsePlayerTypeMessage(std::string_view text, PlayerType& out);
+ParamParseResult parsePlayerTypeMessage(std::string_view text, PlayerType& out);
 
 /// Parses only the "(k v)(k v)..." body (after the head word), starting at byte `offset` of
 /// `text` so error positions refer to the whole message. Used by the net protocol parser.
-ParamParseReport parseServerParamBody(std::string_view text, std::size_t offset, ServerParams& out);
-ParamParseReport parsePlayerParamBody(std::string_view text, std::size_t offset, PlayerParams& out);
-ParamParseReport parsePlayerTypeBody(std::string_view text, std::size_t offset, PlayerType& out);
+ParamParseResult parseServerParamBody(std::string_view text, std::size_t offset, ServerParams& out);
+ParamParseResult parsePlayerParamBody(std::string_view text, std::size_t offset, PlayerParams& out);
+ParamParseResult parsePlayerTypeBody(std::string_view text, std::size_t offset, PlayerType& out);
 
 /// Prints the message as rcssserver does: keys of the table with version <= `version` in table
 /// order, no spaces between groups, doubles with 6 significant digits (C++ ostream default),

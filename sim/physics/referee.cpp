@@ -14,17 +14,33 @@
 
 namespace rc2d::physics {
 
-StepMode modeFromName(std::string_view pm) {
-    const auto starts = [&](std::string_view p) { return pm.substr(0, p.size()) == p; };
-    if (pm == "play_on") return StepMode::PlayOn;
-    if (pm == "before_kick_off") return StepMode::BeforeKickOff;
-    // fullstate prints after_goal_* as goal_l / goal_r (the referee says goal_l_N).
-    if (starts("goal_l") || starts("goal_r")) {
-        return starts("goal_kick") ? StepMode::SetPlay : StepMode::AfterGoal;
+StepMode stepModeOf(PlayMode mode) {
+    switch (mode) {
+        case PlayMode::PlayOn: return StepMode::PlayOn;
+        case PlayMode::BeforeKickOff: return StepMode::BeforeKickOff;
+        // fullstate prints after_goal_* as goal_l / goal_r.
+        case PlayMode::AfterGoalL:
+        case PlayMode::AfterGoalR: return StepMode::AfterGoal;
+        case PlayMode::CatchFaultL:
+        case PlayMode::CatchFaultR:
+        case PlayMode::BackPassL:
+        case PlayMode::BackPassR:
+        case PlayMode::FreeKickFaultL:
+        case PlayMode::FreeKickFaultR: return StepMode::Fault;
+        case PlayMode::OffsideL:
+        case PlayMode::OffsideR:
+        case PlayMode::IllegalDefenseL:
+        case PlayMode::IllegalDefenseR:
+        case PlayMode::FoulChargeL:
+        case PlayMode::FoulChargeR:
+        case PlayMode::FoulPushL:
+        case PlayMode::FoulPushR:
+        case PlayMode::FoulMultipleAttackL:
+        case PlayMode::FoulMultipleAttackR:
+        case PlayMode::FoulBallOutL:
+        case PlayMode::FoulBallOutR: return StepMode::Stopped;
+        default: return StepMode::SetPlay;
     }
-    if (starts("catch_fault") || starts("back_pass") || starts("free_kick_fault")) return StepMode::Fault;
-    if (starts("offside") || starts("illegal_defense") || starts("foul_")) return StepMode::Stopped;
-    return StepMode::SetPlay;
 }
 
 namespace detail {
@@ -99,7 +115,7 @@ void touchBall(const Model& model, BallState& ball, int index, double accel_r, S
     // TouchRef::kickTaken / ballTouched: only while the ball is not beyond a goal line; within
     // one cycle the strongest kick wins, a plain touch (accel 0) only over other touches.
     if (std::fabs(ball.pos.x) > outLine(model)) return;
-    if (ev.touch_accel < 0.0 || ev.touch_accel <= accel_r) {
+    if (!ev.touch_accel || *ev.touch_accel <= accel_r) {
         ball.last_touch = index;
         ev.touch_accel = accel_r;
     }

@@ -3,10 +3,10 @@
 
 #include <optional>
 #include <span>
-#include <string_view>
 
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
+#include "sim/physics/play_mode.h"
 #include "sim/physics/rng.h"
 #include "sim/physics/state.h"
 
@@ -17,7 +17,7 @@ namespace rc2d::physics {
 /// corner_kick_*, goal_kick_*, indirect_free_kick_*, drop_ball, goalie_catch_ball_* -> SetPlay;
 /// after_goal_* (fullstate goal_l / goal_r) -> AfterGoal; catch_fault_*, back_pass_*,
 /// free_kick_fault_* -> Fault; offside_*, illegal_defense_*, foul_* -> Stopped
-/// (time_over: do not step). modeFromName() maps the server's strings.
+/// (time_over: do not step). stepModeOf() maps the server's play modes.
 enum class StepMode {
     PlayOn,      ///< motion, collisions move the ball, kicks allowed
     BeforeKickOff,  ///< nothing moves, velocities zeroed, kicks fail
@@ -35,8 +35,9 @@ inline bool isStopped(StepMode m) {
     return m == StepMode::Stopped || m == StepMode::AfterGoal || m == StepMode::Fault;
 }
 
-/// The StepMode of a server play-mode string (fullstate pmode / referee message).
-StepMode modeFromName(std::string_view pmode);
+/// The StepMode of a server play mode (Unknown: SetPlay). The strings stay at the parse
+/// boundary (physics::playModeFromString).
+StepMode stepModeOf(PlayMode mode);
 
 /// What one server cycle looks like for the physics: the ball, the players (in the server's
 /// index order l1..l11, r1..r11) and the commands each sent, commands[i] for players[i].
@@ -59,15 +60,15 @@ struct StepInput {
 
 /// What happened in the step that a caller may need to change the play mode.
 struct StepEvents {
-    int caught_by = -1;    ///< index of the goalie that caught the ball this cycle
-    int punched_by = -1;   ///< index of the goalie whose catch failed in its area (ball punched)
+    std::optional<int> caught_by;   ///< index of the goalie that caught the ball this cycle
+    std::optional<int> punched_by;  ///< index of the goalie whose catch failed in its area (ball punched)
     bool kicked = false;   ///< some kick or tackle accelerated the ball
     StepMode mode_after = StepMode::PlayOn;  ///< after this step's referee calls, else input.mode
     /// The referee (StepInput::referees) changed the play mode in this step: a caught ball
     /// (free kick or catch fault), a goal, a goal kick, corner kick, kick-in or drop ball
     /// (referee.cpp; see docs/physics.md for what is and is not modelled).
     bool mode_changed = false;
-    double touch_accel = -1.0;  ///< strongest touch of the ball this cycle (TouchRef), -1 none
+    std::optional<double> touch_accel;  ///< strongest touch of the ball this cycle (TouchRef)
 };
 
 /// Advances the world by one rcssserver 19 cycle: applies the commands as the server does on

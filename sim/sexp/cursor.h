@@ -17,6 +17,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "sim/result/result.h"
+
 namespace rc2d::sexp {
 
 /// Blanks between tokens: space, tab, newline, carriage return.
@@ -59,11 +61,9 @@ inline bool parseInt(std::string_view s, int& out) {
     return false;
 }
 
-/// Where a parse stopped: byte offset into the text (0-based) and what was expected there.
-struct Error {
-    std::size_t pos = 0;
-    std::string message;
-};
+/// Where a parse stopped: the project's Error with the byte offset (0-based) into the text and
+/// what was expected there.
+using rc2d::Error;
 
 class Cursor {
 public:
@@ -96,7 +96,7 @@ public:
     }
     /// Records the first error; always returns false so callers can `return fail(...)`.
     bool fail(std::size_t at, std::string message) {
-        if (!err_) err_ = Error{at, std::move(message)};
+        if (!err_) err_ = Error::at(at, std::move(message));
         return false;
     }
     bool fail(std::string message) { return fail(i_, std::move(message)); }

@@ -10,7 +10,7 @@ namespace rc2d::trace {
 
 Result<Handshake> loadHandshake(const std::string& path) {
     std::ifstream in(path);
-    if (!in) return Error{0, "cannot open"};
+    if (!in) return Error("cannot open");
     Handshake h;
     std::vector<std::string> type_lines;
     std::string line;
@@ -21,19 +21,19 @@ Result<Handshake> loadHandshake(const std::string& path) {
         ++n;
         if (line.rfind("(server_param ", 0) == 0) {
             const auto rep = params::parseServerParamMessage(line, h.server);
-            if (!rep.ok) return Error{n, "bad server_param line: " + rep.error};
+            if (!rep) return Error::atLine(n, "bad server_param line: " + rep.message());
             have_server = true;
         } else if (line.rfind("(player_type ", 0) == 0) {
             types.emplace_back(n, line);
         }
     }
-    if (!have_server) return Error{0, "no (server_param ...) line: not a player handshake"};
+    if (!have_server) return Error("no (server_param ...) line: not a player handshake");
     for (const auto& [ln, text] : types) {
         // Unlisted fields keep the type-0 values under these server parameters.
         params::PlayerType t = params::PlayerType::defaultType(h.server);
-        if (const auto rep = params::parsePlayerTypeMessage(text, t); !rep.ok)
-            return Error{ln, "bad player_type line: " + rep.error};
-        if (t.id < 0 || t.id > 1000) return Error{ln, "player_type id out of range"};
+        if (const auto rep = params::parsePlayerTypeMessage(text, t); !rep)
+            return Error::atLine(ln, "bad player_type line: " + rep.message());
+        if (t.id < 0 || t.id > 1000) return Error::atLine(ln, "player_type id out of range");
         if (static_cast<std::size_t>(t.id) >= h.types.size()) {
             h.types.resize(static_cast<std::size_t>(t.id) + 1, params::PlayerType::defaultType(h.server));
         }

@@ -86,7 +86,7 @@ PreparedStep Replayer::prepare(const Record& r) {
         s.ball.holder = r.trainer_moved_ball ? -1 : prev_ball_.holder;
         // TouchRef's last toucher survives trainer moves and the trainer's (change_mode
         // play_on); every mode other than play_on forgot it.
-        s.ball.last_touch = prev_pmode_ == "play_on" ? prev_ball_.last_touch : -1;
+        s.ball.last_touch = prev_pmode_ == physics::PlayMode::PlayOn ? prev_ball_.last_touch : -1;
         // TouchRef::M_prev_ball_pos: where the ball was after the previous server step. In
         // cycles the trace skipped the ball kept rolling: roll it on alone.
         physics::BallState rolled = prev_after_ball_;
@@ -99,16 +99,9 @@ PreparedStep Replayer::prepare(const Record& r) {
         // whenever they set a case up (fixtures README; e.g. goalie_catch.jsonl line 5 hears
         // play_on in its setup cycle), so a record with trainer commands starts in play_on
         // unless it names another (change_mode ...).
-        if (r.trainer.empty()) s.input.mode = physics::modeFromName(prev_pmode_.empty() ? "play_on" : prev_pmode_);
+        if (r.trainer.empty()) s.input.mode = physics::stepModeOf(prev_pmode_.value_or(physics::PlayMode::PlayOn));
     }
-    for (const auto& t : r.trainer) {
-        constexpr std::string_view kChange = "(change_mode ";
-        if (std::string_view(t).substr(0, kChange.size()) == kChange) {
-            std::string_view m = std::string_view(t).substr(kChange.size());
-            if (!m.empty() && m.back() == ')') m.remove_suffix(1);
-            s.input.mode = physics::modeFromName(m);
-        }
-    }
+    if (r.trainer_mode) s.input.mode = physics::stepModeOf(*r.trainer_mode);
     if (s.ball.holder == 0) {
         // The held ball sits exactly in front of its goalie (Stadium::incMovableObjects); the
         // printed goalie gives that spot more exactly than the printed ball, whose rounding a

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -91,7 +92,7 @@ private:
     bool referees_;
     physics::Rng rng_;
     bool have_prev_ = false;
-    std::string prev_pmode_;
+    std::optional<physics::PlayMode> prev_pmode_;  ///< the previous record's pmode_after
     int prev_after_cycle_ = 0;
     physics::BallState prev_ball_;
     physics::PlayerState prev_player_;

@@ -94,18 +94,18 @@ Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& te
     for (const auto& text : texts) {
         sexp::Cursor c(text);
         const std::string_view head = c.consume('(') ? c.word() : std::string_view{};
-        if (head.empty()) return Error{0, "unparsable command '" + text + "'"};
+        if (head.empty()) return Error("unparsable command '" + text + "'");
         if (!physics::isModelCommandHead(head)) {
             // say, change_view, pointto, ...: nothing the physics model acts on, but the text
             // must still be one balanced command.
-            if (!c.skipGroup() || !c.expectEnd()) return Error{0, "unparsable command '" + text + "'"};
+            if (!c.skipGroup() || !c.expectEnd()) return Error("unparsable command '" + text + "'");
             continue;
         }
         physics::ModelCommand m;
         if (!physics::readModelCommand(c, head, m) || !c.expectEnd()) {
             const auto& e = c.error();
-            return Error{0, "bad arguments in '" + text + "'" +
-                                (e ? ": " + e->message + " at byte " + std::to_string(e->pos) : "")};
+            return Error("bad arguments in '" + text + "'" +
+                                (e ? ": " + e->message + " at byte " + std::to_string(e->pos.value_or(0)) : ""));
         }
         const auto body = physics::bodyCommandOf(m);
         if (!body) {
@@ -124,9 +124,22 @@ Result<physics::PlayerCommands> parseCommands(const std::vector<std::string>& te
     return out;
 }
 
+namespace {
+
+/// A play-mode name as a trace writes it; the referee's "goal_l_N" form counts as goal_l.
+physics::PlayMode playModeOf(std::string_view name) {
+    const physics::PlayMode m = physics::playModeFromString(name);
+    if (m != physics::PlayMode::Unknown) return m;
+    if (name.substr(0, 7) == "goal_l_") return physics::PlayMode::AfterGoalL;
+    if (name.substr(0, 7) == "goal_r_") return physics::PlayMode::AfterGoalR;
+    return m;
+}
+
+}  // namespace
+
 Result<Record> parseRecord(std::string_view json_line, int line) {
     const json j = json::parse(json_line, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return Error{line, "not a JSON object"};
+    if (j.is_discarded() || !j.is_object()) return Error::atLine(line, "not a JSON object");
     Record r;
     r.line = line;
     std::string err;
@@ -135,22 +148,29 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
         r.case_name = j.value("case", "");
         r.step = j.value("step", 0);
         r.cycle = j.value("cycle", 0);
-        r.pmode_after = j.value("pmode_after", "");
+        const std::string pmode = j.value("pmode_after", "");
+        if (!pmode.empty()) r.pmode_after = playModeOf(pmode);
     } catch (const json::exception& e) {
-        return Error{line, std::string("bad header field: ") + e.what()};
+        return Error::atLine(line, std::string("bad header field: ") + e.what());
     }
     if (!j.contains("before") || !j.contains("after"))
-        return Error{line, "not a physics trace record: it needs the keys 'before' and 'after' (and "
-                           "'command'; the format of tests/data/physics/*.jsonl)"};
-    if (!readSnapshot(j["before"], r.before, err)) return Error{line, "before: " + err};
-    if (!readSnapshot(j["after"], r.after, err)) return Error{line, "after: " + err};
+        return Error::atLine(line, "not a physics trace record: it needs the keys 'before' and 'after' (and "
+                           "'command'; the format of tests/data/physics/*.jsonl)");
+    if (!readSnapshot(j["before"], r.before, err)) return Error::atLine(line, "before: " + err);
+    if (!readSnapshot(j["after"], r.after, err)) return Error::atLine(line, "after: " + err);
     if (j.contains("trainer") && j["trainer"].is_array()) {
         for (const auto& t : j["trainer"]) {
-            if (!t.is_string()) return Error{line, "trainer entries must be strings"};
+            if (!t.is_string()) return Error::atLine(line, "trainer entries must be strings");
             r.trainer.push_back(t.get<std::string>());
             const std::string& s = r.trainer.back();
             if (s.rfind("(move (ball)", 0) == 0) r.trainer_moved_ball = true;
             if (s.rfind("(move (player", 0) == 0) r.trainer_moved_player = true;
+            constexpr std::string_view kChange = "(change_mode ";
+            if (std::string_view(s).substr(0, kChange.size()) == kChange) {
+                std::string_view m = std::string_view(s).substr(kChange.size());
+                if (!m.empty() && m.back() == ')') m.remove_suffix(1);
+                r.trainer_mode = playModeOf(m);
+            }
         }
     }
     if (j.contains("command")) {
@@ -159,18 +179,18 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
             if (!c.get<std::string>().empty()) r.command_texts.push_back(c.get<std::string>());
         } else if (c.is_array()) {
             for (const auto& x : c) {
-                if (!x.is_string()) return Error{line, "command entries must be strings"};
+                if (!x.is_string()) return Error::atLine(line, "command entries must be strings");
                 r.command_texts.push_back(x.get<std::string>());
             }
         } else {
-            return Error{line, "command must be a string or a list"};
+            return Error::atLine(line, "command must be a string or a list");
         }
     }
     auto cmds = parseCommands(r.command_texts);
-    if (auto* e = std::get_if<Error>(&cmds)) return Error{line, e->message};
-    r.commands = std::get<physics::PlayerCommands>(cmds);
+    if (!cmds) return Error::atLine(line, cmds.message());
+    r.commands = *cmds;
     const auto fs_it = j.find("fullstate_after");
-    if (fs_it != j.end() && !fs_it->is_string()) return Error{line, "fullstate_after must be a string"};
+    if (fs_it != j.end() && !fs_it->is_string()) return Error::atLine(line, "fullstate_after must be a string");
     const std::string fs = j.value("fullstate_after", "");
     r.goalie = fs.find("((p l 1 g ") != std::string::npos || fs.find("((p r 1 g ") != std::string::npos;
     r.left_side = fs.find("((p r ") == std::string::npos;
@@ -179,9 +199,9 @@ Result<Record> parseRecord(std::string_view json_line, int line) {
 
 Result<Trace> loadTrace(const std::string& path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return Error{0, path + " is a directory, not a trace"};
+    if (std::filesystem::is_directory(path, ec)) return Error(path + " is a directory, not a trace");
     std::ifstream in(path);
-    if (!in) return Error{0, "cannot open"};
+    if (!in) return Error("cannot open");
     Trace t;
     t.path = path;
     std::string line;
@@ -191,12 +211,12 @@ Result<Trace> loadTrace(const std::string& path) {
         ++n;
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
         auto r = parseRecord(line, n);
-        if (auto* e = std::get_if<Error>(&r)) return *e;
-        auto& rec = std::get<Record>(r);
-        if (rec.pmode_after != "play_on") left_play_on = true;
+        if (!r) return r.error();
+        auto& rec = *r;
+        if (rec.pmode_after != physics::PlayMode::PlayOn) left_play_on = true;
         t.records.push_back(std::move(rec));
     }
-    if (t.records.empty()) return Error{0, "no records (the file holds only blank lines)"};
+    if (t.records.empty()) return Error("no records (the file holds only blank lines)");
     t.referees = left_play_on;
     // The meta file names the server's options: coach mode without coach_w_referee removes
     // the referees (Stadium::init).

@@ -10,19 +10,16 @@
 #include "sim/params/player_type.h"
 #include "sim/params/server_params.h"
 #include "sim/physics/command.h"
+#include "sim/physics/play_mode.h"
 #include "sim/physics/state.h"
+#include "sim/result/result.h"
 
 namespace rc2d::trace {
 
-/// A parse failure, naming the 1-based line of the file it happened in.
-struct Error {
-    int line = 0;
-    std::string message;
-};
-
-/// Either a value or an Error (the project's expected-like result).
-template <typename T>
-using Result = std::variant<T, Error>;
+// Readers return the project's Result (sim/result); an Error names the 1-based line of the
+// file it happened in (no line: the file as a whole).
+using rc2d::Error;
+using rc2d::Result;
 
 /// The ball as a trace prints it (fullstate, 6 significant digits, or trainer-set literals).
 struct ObservedBall {
@@ -62,7 +59,11 @@ struct Record {
     bool trainer_moved_player = false;      ///< (move (player ...) ...): collisions run at once
     std::vector<std::string> command_texts; ///< the player's commands, verbatim
     physics::PlayerCommands commands;       ///< what the model acts on (first body command wins)
-    std::string pmode_after;
+    /// The fullstate play mode after the cycle (absent: the record names none; Unknown: a
+    /// name the play-mode table does not know).
+    std::optional<physics::PlayMode> pmode_after;
+    /// The last (change_mode MODE) among the trainer commands, if any.
+    std::optional<physics::PlayMode> trainer_mode;
     bool goalie = false;                    ///< fullstate shows (p l 1 g T)
     bool left_side = true;
 };

@@ -110,7 +110,7 @@ TEST(LearntPolicy, ModelFileRoundTripAndBadMetadata) {
     c.turn_cost_factor = 1.21;
     c.aimed_turns = 12;
     valuefn::GridValue g({2, 2, 2, 2, 2, 2}, valuefn::GridValue::Mode::Multilinear, 3.0);
-    ASSERT_EQ(valuefn::saveValue(path, g, learntMetadata(c, "unit\ntest")), "");
+    ASSERT_TRUE(valuefn::saveValue(path, g, learntMetadata(c, "unit\ntest")).ok());
     auto p = LearntPolicy::fromFile(path);
     ASSERT_TRUE(p.ok()) << p.message();
     EXPECT_EQ(p.value()->config().action_set, ActionSet::Modern);
@@ -118,7 +118,7 @@ TEST(LearntPolicy, ModelFileRoundTripAndBadMetadata) {
     EXPECT_EQ(p.value()->config().dash_powers, (std::vector<double>{100, 50}));
     EXPECT_DOUBLE_EQ(p.value()->config().turn_cost_factor, 1.21);
     EXPECT_EQ(p.value()->config().aimed_turns, 12);
-    ASSERT_EQ(valuefn::saveValue(path, g, "something else"), "");
+    ASSERT_TRUE(valuefn::saveValue(path, g, "something else").ok());
     EXPECT_FALSE(LearntPolicy::fromFile(path).ok());
     std::filesystem::remove(path);
 }

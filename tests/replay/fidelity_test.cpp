@@ -17,12 +17,14 @@ const std::string kDir = std::string(RC2D_TEST_DATA_DIR) + "/replay/";
 class FidelityTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        auto g = readGameLog(kDir + "match_880_1110.rcg.gz");
-        auto t = readTextLog(kDir + "match_880_1110.rcl.gz");
+        GameLog g_value;
+        auto g = readGameLog(kDir + "match_880_1110.rcg.gz", g_value);
+        TextLog t_value;
+        auto t = readTextLog(kDir + "match_880_1110.rcl.gz", t_value);
         ASSERT_TRUE(g.ok());
         ASSERT_TRUE(t.ok());
-        game_ = new GameLog(std::move(g.value));
-        text_ = new TextLog(std::move(t.value));
+        game_ = new GameLog(std::move(g_value));
+        text_ = new TextLog(std::move(t_value));
     }
     static void TearDownTestSuite() {
         delete game_;

@@ -16,9 +16,10 @@ constexpr auto L = physics::Side::Left;
 constexpr auto R = physics::Side::Right;
 
 TEST(GameLogReader, ReadsTheCutDownRealMatch) {
-    const auto r = readGameLog(kDir + "match_880_1110.rcg.gz");
-    ASSERT_TRUE(r.ok()) << r.error->describe("match");
-    const GameLog& log = r.value;
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "match_880_1110.rcg.gz", r_value);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const GameLog& log = r_value;
     EXPECT_EQ(log.version, 6);
     EXPECT_EQ(log.team_l, "HELIOS_A");
     EXPECT_EQ(log.team_r, "HELIOS_B");
@@ -62,11 +63,12 @@ TEST(GameLogReader, ReadsTheCutDownRealMatch) {
 }
 
 TEST(GameLogReader, NumbersStoppageCyclesAndTracksModeAndScore) {
-    const auto r = readGameLog(kDir + "match_880_1110.rcg.gz");
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "match_880_1110.rcg.gz", r_value);
     ASSERT_TRUE(r.ok());
     int shows_923 = 0;
-    for (std::size_t i = 0; i < r.value.frames.size(); ++i) {
-        const Frame& f = r.value.frames[i];
+    for (std::size_t i = 0; i < r_value.frames.size(); ++i) {
+        const Frame& f = r_value.frames[i];
         if (f.time < 923) {
             EXPECT_EQ(f.score_l, 0);
             EXPECT_EQ(f.mode, PlayMode::PlayOn);
@@ -81,7 +83,7 @@ TEST(GameLogReader, NumbersStoppageCyclesAndTracksModeAndScore) {
             EXPECT_EQ(f.stoppage, 0);
             EXPECT_EQ(f.mode, PlayMode::KickOffR);
         }
-        if (i > 0 && f.time > r.value.frames[i - 1].time) {
+        if (i > 0 && f.time > r_value.frames[i - 1].time) {
             EXPECT_EQ(f.stoppage, 0);
         }
     }
@@ -92,21 +94,24 @@ TEST(GameLogReader, NumbersStoppageCyclesAndTracksModeAndScore) {
 // The same three frames written in the three text layouts must give the same state, except
 // for what a version does not record (v4: no capacity; v4/v5: no focus point, 11 counts).
 TEST(GameLogReader, ReadsVersions4And5LikeVersion6) {
-    const auto r6 = readGameLog(kDir + "v6_short.rcg");
-    const auto r5 = readGameLog(kDir + "v5_short.rcg");
-    const auto r4 = readGameLog(kDir + "v4_short.rcg");
-    ASSERT_TRUE(r6.ok()) << r6.error->describe("v6");
-    ASSERT_TRUE(r5.ok()) << r5.error->describe("v5");
-    ASSERT_TRUE(r4.ok()) << r4.error->describe("v4");
-    EXPECT_EQ(r6.value.version, 6);
-    EXPECT_EQ(r5.value.version, 5);
-    EXPECT_EQ(r4.value.version, 4);
-    ASSERT_EQ(r6.value.frames.size(), 3u);
-    ASSERT_EQ(r5.value.frames.size(), 3u);
-    ASSERT_EQ(r4.value.frames.size(), 3u);
+    GameLog r6_value;
+    const auto r6 = readGameLog(kDir + "v6_short.rcg", r6_value);
+    GameLog r5_value;
+    const auto r5 = readGameLog(kDir + "v5_short.rcg", r5_value);
+    GameLog r4_value;
+    const auto r4 = readGameLog(kDir + "v4_short.rcg", r4_value);
+    ASSERT_TRUE(r6.ok()) << r6.error().describe();
+    ASSERT_TRUE(r5.ok()) << r5.error().describe();
+    ASSERT_TRUE(r4.ok()) << r4.error().describe();
+    EXPECT_EQ(r6_value.version, 6);
+    EXPECT_EQ(r5_value.version, 5);
+    EXPECT_EQ(r4_value.version, 4);
+    ASSERT_EQ(r6_value.frames.size(), 3u);
+    ASSERT_EQ(r5_value.frames.size(), 3u);
+    ASSERT_EQ(r4_value.frames.size(), 3u);
     for (std::size_t i = 0; i < 3; ++i) {
-        const Frame& a = r6.value.frames[i];
-        for (const GameLog* other : {&r5.value, &r4.value}) {
+        const Frame& a = r6_value.frames[i];
+        for (const GameLog* other : {&r5_value, &r4_value}) {
             const Frame& b = other->frames[i];
             EXPECT_EQ(a.time, b.time);
             EXPECT_EQ(a.ball.pos, b.ball.pos);
@@ -120,60 +125,65 @@ TEST(GameLogReader, ReadsVersions4And5LikeVersion6) {
                 EXPECT_EQ(b.players[k].n_counts, 11);
             }
         }
-        EXPECT_TRUE(r5.value.frames[i].players[0].capacity.has_value());
-        EXPECT_FALSE(r4.value.frames[i].players[0].capacity.has_value());
+        EXPECT_TRUE(r5_value.frames[i].players[0].capacity.has_value());
+        EXPECT_FALSE(r4_value.frames[i].players[0].capacity.has_value());
     }
     // The hand-made v4 file has l2 pointing at (10.5, -3.25) in its second frame.
-    const PlayerFrame* p = r4.value.frames[1].find(L, 2);
+    const PlayerFrame* p = r4_value.frames[1].find(L, 2);
     ASSERT_NE(p, nullptr);
     ASSERT_TRUE(p->point_to.has_value());
     EXPECT_EQ(*p->point_to, Vec2(10.5, -3.25));
-    EXPECT_FALSE(r4.value.frames[0].find(L, 2)->point_to.has_value());
+    EXPECT_FALSE(r4_value.frames[0].find(L, 2)->point_to.has_value());
 }
 
 TEST(GameLogReader, BadNumberNamesTheLineAndKeepsEarlierFrames) {
-    const auto r = readGameLog(kDir + "bad_value.rcg");
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "bad_value.rcg", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error->line, 25u);
-    EXPECT_NE(r.error->message.find("ball"), std::string::npos) << r.error->message;
-    EXPECT_NE(r.error->describe("bad_value.rcg").find("bad_value.rcg:25:"), std::string::npos);
-    EXPECT_EQ(r.value.frames.size(), 1u);
-    EXPECT_EQ(r.value.types.size(), 18u);
+    EXPECT_EQ(r.error().line, 25u);
+    EXPECT_NE(r.error().message.find("ball"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().describe().find("bad_value.rcg:25:"), std::string::npos);
+    EXPECT_EQ(r_value.frames.size(), 1u);
+    EXPECT_EQ(r_value.types.size(), 18u);
 }
 
 TEST(GameLogReader, LineCutInTheMiddleIsAnErrorOnThatLine) {
-    const auto r = readGameLog(kDir + "truncated_line.rcg");
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "truncated_line.rcg", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error->line, 26u);
-    EXPECT_EQ(r.value.frames.size(), 2u);
+    EXPECT_EQ(r.error().line, 26u);
+    EXPECT_EQ(r_value.frames.size(), 2u);
 }
 
 TEST(GameLogReader, TruncatedGzipKeepsTheCompleteLines) {
-    const auto r = readGameLog(kDir + "truncated.rcg.gz");
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "truncated.rcg.gz", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error->message.find("truncated gzip"), std::string::npos) << r.error->message;
+    EXPECT_NE(r.error().message.find("truncated gzip"), std::string::npos) << r.error().message;
     // zcat of this file yields 23 complete lines: the header, no show.
-    EXPECT_EQ(r.error->line, 24u);
-    EXPECT_EQ(r.value.types.size(), 18u);
-    EXPECT_TRUE(r.value.frames.empty());
+    EXPECT_EQ(r.error().line, 24u);
+    EXPECT_EQ(r_value.types.size(), 18u);
+    EXPECT_TRUE(r_value.frames.empty());
 }
 
 TEST(GameLogReader, RejectsNonLogsAndMissingFiles) {
-    const auto r = readGameLog(kDir + "not_a_log.rcg");
+    GameLog r_value;
+    const auto r = readGameLog(kDir + "not_a_log.rcg", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error->line, 1u);
-    const auto m = readGameLog(kDir + "no_such_file.rcg");
+    EXPECT_EQ(r.error().line, 1u);
+    GameLog m_value;
+    const auto m = readGameLog(kDir + "no_such_file.rcg", m_value);
     ASSERT_FALSE(m.ok());
-    EXPECT_EQ(m.error->line, 0u);
+    EXPECT_FALSE(m.error().line.has_value());
 }
 
 TEST(GameLogReader, ShowLineErrorsGiveTheColumn) {
     Frame f;
     const auto err = parseShowLine("(show 5 ((b) 1 2 3 4) ((l 12) 0 0x1 0 0 0 0 0 0", 6, f);
-    ASSERT_TRUE(err.has_value());
-    EXPECT_NE(err->find("uniform number"), std::string::npos) << *err;
-    EXPECT_NE(err->find("column"), std::string::npos);
-    EXPECT_FALSE(parseShowLine("(show 5 ((b) 1 2 3 4))", 6, f).has_value());
+    ASSERT_FALSE(err.ok());
+    EXPECT_NE(err.message().find("uniform number"), std::string::npos) << err.message();
+    EXPECT_NE(err.message().find("column"), std::string::npos);
+    EXPECT_TRUE(parseShowLine("(show 5 ((b) 1 2 3 4))", 6, f).ok());
     EXPECT_EQ(f.time, 5);
     EXPECT_TRUE(f.players.empty());
 }

@@ -22,9 +22,10 @@ bool anyoneKickable(const GameLog& log, const Frame& f) {
 class SituationsTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        auto r = readGameLog(kDir + "match_880_1110.rcg.gz");
+        GameLog r_value;
+        auto r = readGameLog(kDir + "match_880_1110.rcg.gz", r_value);
         ASSERT_TRUE(r.ok());
-        log_ = new GameLog(std::move(r.value));
+        log_ = new GameLog(std::move(r_value));
     }
     static void TearDownTestSuite() { delete log_; }
     static GameLog* log_;

@@ -18,9 +18,10 @@ const std::string kDir = std::string(RC2D_TEST_DATA_DIR) + "/replay/";
 class SkillReplayTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        auto g = readGameLog(kDir + "match_880_1110.rcg.gz");
+        GameLog g_value;
+        auto g = readGameLog(kDir + "match_880_1110.rcg.gz", g_value);
         ASSERT_TRUE(g.ok());
-        game_ = new GameLog(std::move(g.value));
+        game_ = new GameLog(std::move(g_value));
         situations_ = new std::vector<LooseBallSituation>(extractSituations(*game_));
     }
     /// mb with the default options, computed on first use (ctest runs each test alone).

@@ -17,9 +17,10 @@ const T* as(const physics::PlayerCommands& c) {
 }
 
 TEST(TextLogReader, ReadsTheCutDownRealMatch) {
-    const auto r = readTextLog(kDir + "match_880_1110.rcl.gz");
-    ASSERT_TRUE(r.ok()) << r.error->describe("rcl");
-    const TextLog& log = r.value;
+    TextLog r_value;
+    const auto r = readTextLog(kDir + "match_880_1110.rcl.gz", r_value);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const TextLog& log = r_value;
     ASSERT_FALSE(log.cycles.empty());
     EXPECT_EQ(log.cycles.front().time, 880);
     EXPECT_EQ(log.cycles.back().time, 1110);
@@ -89,22 +90,24 @@ TEST(TextLogReader, CountsBadCommandsAndResynchronises) {
 }
 
 TEST(TextLogReader, MissingStampNamesTheLineAndKeepsEarlierCycles) {
-    const auto r = readTextLog(kDir + "bad_stamp.rcl");
+    TextLog r_value;
+    const auto r = readTextLog(kDir + "bad_stamp.rcl", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error->line, 41u);
-    EXPECT_NE(r.error->message.find("TIME,STOPPAGE"), std::string::npos);
-    EXPECT_FALSE(r.value.cycles.empty());
-    EXPECT_EQ(r.value.cycles.front().time, 880);
+    EXPECT_EQ(r.error().line, 41u);
+    EXPECT_NE(r.error().message.find("TIME,STOPPAGE"), std::string::npos);
+    EXPECT_FALSE(r_value.cycles.empty());
+    EXPECT_EQ(r_value.cycles.front().time, 880);
 }
 
 TEST(TextLogReader, TruncatedGzipKeepsTheCompleteLines) {
-    const auto r = readTextLog(kDir + "truncated.rcl.gz");
+    TextLog r_value;
+    const auto r = readTextLog(kDir + "truncated.rcl.gz", r_value);
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error->message.find("truncated gzip"), std::string::npos);
-    EXPECT_GT(r.error->line, 1000u);
-    EXPECT_GT(r.value.player_lines, 1000u);
-    EXPECT_EQ(r.value.player_lines + r.value.other_lines + r.value.referee.size(),
-              r.error->line - 1);
+    EXPECT_NE(r.error().message.find("truncated gzip"), std::string::npos);
+    EXPECT_GT(r.error().line, 1000u);
+    EXPECT_GT(r_value.player_lines, 1000u);
+    EXPECT_EQ(r_value.player_lines + r_value.other_lines + r_value.referee.size(),
+              r.error().line.value_or(0) - 1);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST(ValueFile, SaveIsAtomicAndLoadNamesTheFile) {
     std::filesystem::create_directories(dir);
     const std::string path = (dir / "v.rc2dv").string();
     const auto f = samples();
-    ASSERT_EQ(saveValue(path, *f[1], "m"), "");
+    ASSERT_TRUE(saveValue(path, *f[1], "m").ok());
     EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
     auto r = loadValue(path);
     ASSERT_TRUE(r.ok()) << r.message();

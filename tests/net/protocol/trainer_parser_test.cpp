@@ -31,7 +31,7 @@ TEST(TrainerParser, EveryCapturedSeeGlobalParses) {
         for (const auto& l : testing::readLines(file)) {
             if (l.empty()) continue;
             const auto err = parseSeeGlobalInto(l, g);
-            ASSERT_FALSE(err.has_value()) << file << ": " << l << ": " << err->describe();
+            ASSERT_TRUE(err.ok()) << file << ": " << l << ": " << err.error().describe();
             EXPECT_TRUE(g.has_ball);
             EXPECT_FALSE(g.players.empty());
             ++n;

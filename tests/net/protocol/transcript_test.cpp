@@ -41,7 +41,7 @@ TEST(Transcripts, SeeAndSenseBodyFastPathsAgreeWithTheVariantParser) {
     int n = 0;
     for (const auto& l : testing::allReceived()) {
         if (l.text.rfind("(see ", 0) == 0) {
-            ASSERT_FALSE(parseSeeInto(l.text, see).has_value()) << l.where;
+            ASSERT_TRUE(parseSeeInto(l.text, see).ok()) << l.where;
             const auto r = parseServerMessage(l.text);
             ASSERT_TRUE(r.ok());
             const auto& v = std::get<See>(*r);
@@ -51,7 +51,7 @@ TEST(Transcripts, SeeAndSenseBodyFastPathsAgreeWithTheVariantParser) {
             EXPECT_EQ(v.ball.has_value(), see.ball.has_value());
             ++n;
         } else if (l.text.rfind("(sense_body ", 0) == 0) {
-            ASSERT_FALSE(parseSenseBodyInto(l.text, sb).has_value()) << l.where;
+            ASSERT_TRUE(parseSenseBodyInto(l.text, sb).ok()) << l.where;
             ++n;
         }
     }

@@ -27,10 +27,10 @@ Handshake loadHandshake(const std::string& rel) {
     std::string line;
     while (std::getline(in, line)) {
         if (line.rfind("(server_param ", 0) == 0) {
-            EXPECT_TRUE(parseServerParamMessage(line, h.sp).ok);
+            EXPECT_TRUE(parseServerParamMessage(line, h.sp).ok());
         } else if (line.rfind("(player_type ", 0) == 0) {
             PlayerType t;
-            EXPECT_TRUE(parsePlayerTypeMessage(line, t).ok);
+            EXPECT_TRUE(parsePlayerTypeMessage(line, t).ok());
             h.types[t.id] = t;
         }
     }

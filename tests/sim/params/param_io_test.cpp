@@ -47,11 +47,11 @@ TEST(ParamIo, ServerParamEveryKeyKnownAndRoundTripsAllVersions) {
     for (const auto& l : lines) {
         ServerParams p;
         const auto r = parseServerParamMessage(l.text, p);
-        ASSERT_TRUE(r.ok) << l.file << ": " << r.error << " at " << r.error_pos;
-        EXPECT_TRUE(r.unknown.empty()) << l.file << ": unknown key " << r.unknown.front().name;
+        ASSERT_TRUE(r.ok()) << l.file << ": " << r.error().describe();
+        EXPECT_TRUE(r->unknown.empty()) << l.file << ": unknown key " << r->unknown.front().name;
         EXPECT_EQ(printServerParamMessage(p, l.version), l.text) << l.file;
         versions.insert(l.version);
-        if (l.version == 19) { EXPECT_EQ(r.key_count, serverParamTable().size()) << l.file; }
+        if (l.version == 19) { EXPECT_EQ(r->key_count, serverParamTable().size()) << l.file; }
     }
     EXPECT_EQ(versions, (std::set<int>{15, 16, 18, 19}));
 }
@@ -62,10 +62,10 @@ TEST(ParamIo, PlayerParamEveryKeyKnownAndRoundTrips) {
     for (const auto& l : lines) {
         PlayerParams p;
         const auto r = parsePlayerParamMessage(l.text, p);
-        ASSERT_TRUE(r.ok) << l.file << ": " << r.error << " at " << r.error_pos;
-        EXPECT_TRUE(r.unknown.empty()) << l.file;
+        ASSERT_TRUE(r.ok()) << l.file << ": " << r.error().describe();
+        EXPECT_TRUE(r->unknown.empty()) << l.file;
         EXPECT_EQ(printPlayerParamMessage(p, l.version), l.text) << l.file;
-        if (l.version == 19) { EXPECT_EQ(r.key_count, playerParamTable().size()); }
+        if (l.version == 19) { EXPECT_EQ(r->key_count, playerParamTable().size()); }
         EXPECT_EQ(p.random_seed, 42);  // the capture setting (README)
     }
 }
@@ -76,10 +76,10 @@ TEST(ParamIo, PlayerTypeEveryKeyKnownAndRoundTrips) {
     for (const auto& l : lines) {
         PlayerType t;
         const auto r = parsePlayerTypeMessage(l.text, t);
-        ASSERT_TRUE(r.ok) << l.file << ": " << r.error << " at " << r.error_pos;
-        EXPECT_TRUE(r.unknown.empty()) << l.file;
+        ASSERT_TRUE(r.ok()) << l.file << ": " << r.error().describe();
+        EXPECT_TRUE(r->unknown.empty()) << l.file;
         EXPECT_EQ(printPlayerTypeMessage(t, l.version), l.text) << l.file;
-        if (l.version == 19) { EXPECT_EQ(r.key_count, playerTypeTable().size()); }
+        if (l.version == 19) { EXPECT_EQ(r->key_count, playerTypeTable().size()); }
     }
 }
 
@@ -87,11 +87,11 @@ TEST(ParamIo, HandValuesOfTheV19Messages) {
     ServerParams sp;
     PlayerType t1;
     for (const auto& l : handshakeLines("server_param")) {
-        if (l.file == "player_v19.txt") { ASSERT_TRUE(parseServerParamMessage(l.text, sp).ok); }
+        if (l.file == "player_v19.txt") { ASSERT_TRUE(parseServerParamMessage(l.text, sp).ok()); }
     }
     for (const auto& l : handshakeLines("player_type")) {
         if (l.file == "player_v19.txt" && l.text.rfind("(player_type (id 1)", 0) == 0) {
-            ASSERT_TRUE(parsePlayerTypeMessage(l.text, t1).ok);
+            ASSERT_TRUE(parsePlayerTypeMessage(l.text, t1).ok());
         }
     }
     // Values read off the capture by eye.
@@ -113,7 +113,7 @@ TEST(ParamIo, StockDefaultsDifferFromTheCaptureOnlyInTheDocumentedFields) {
     // must equal our v19 defaults.
     ServerParams sp;
     for (const auto& l : handshakeLines("server_param")) {
-        if (l.file == "player_v19.txt") { ASSERT_TRUE(parseServerParamMessage(l.text, sp).ok); }
+        if (l.file == "player_v19.txt") { ASSERT_TRUE(parseServerParamMessage(l.text, sp).ok()); }
     }
     ServerParams def = ServerParams::v19Defaults();
     def.port = 27760;
@@ -125,7 +125,7 @@ TEST(ParamIo, StockDefaultsDifferFromTheCaptureOnlyInTheDocumentedFields) {
     EXPECT_EQ(printServerParamMessage(def), printServerParamMessage(sp));
     PlayerParams pp;
     for (const auto& l : handshakeLines("player_param")) {
-        if (l.file == "player_v19.txt") { ASSERT_TRUE(parsePlayerParamMessage(l.text, pp).ok); }
+        if (l.file == "player_v19.txt") { ASSERT_TRUE(parsePlayerParamMessage(l.text, pp).ok()); }
     }
     PlayerParams pdef = PlayerParams::v19Defaults();
     pdef.random_seed = 42;
@@ -134,7 +134,7 @@ TEST(ParamIo, StockDefaultsDifferFromTheCaptureOnlyInTheDocumentedFields) {
     PlayerType t0;
     for (const auto& l : handshakeLines("player_type")) {
         if (l.file == "player_v19.txt" && l.text.rfind("(player_type (id 0)", 0) == 0) {
-            ASSERT_TRUE(parsePlayerTypeMessage(l.text, t0).ok);
+            ASSERT_TRUE(parsePlayerTypeMessage(l.text, t0).ok());
         }
     }
     EXPECT_EQ(printPlayerTypeMessage(PlayerType::defaultType(def)), printPlayerTypeMessage(t0));
@@ -144,14 +144,14 @@ TEST(ParamIo, UnknownKeyIsReportedNotFatal) {
     const std::string text = "(player_param (allow_mult_default_type 1)(brand_new_key 3.5)(pt_max 2))";
     PlayerParams p;
     const auto r = parsePlayerParamMessage(text, p);
-    ASSERT_TRUE(r.ok);
-    ASSERT_EQ(r.unknown.size(), 1u);
-    EXPECT_EQ(r.unknown[0].name, "brand_new_key");
-    EXPECT_EQ(r.unknown[0].value, "3.5");
-    EXPECT_EQ(r.unknown[0].pos, text.find("brand_new_key"));
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->unknown.size(), 1u);
+    EXPECT_EQ(r->unknown[0].name, "brand_new_key");
+    EXPECT_EQ(r->unknown[0].value, "3.5");
+    EXPECT_EQ(r->unknown[0].pos, text.find("brand_new_key"));
     EXPECT_TRUE(p.allow_mult_default_type);
     EXPECT_EQ(p.pt_max, 2);
-    EXPECT_EQ(r.key_count, 3u);
+    EXPECT_EQ(r->key_count, 3u);
 }
 
 TEST(ParamIo, SyntaxErrorsNameThePosition) {
@@ -174,9 +174,9 @@ TEST(ParamIo, SyntaxErrorsNameThePosition) {
     };
     for (const auto& c : cases) {
         const auto r = parseServerParamMessage(c.text, p);
-        EXPECT_FALSE(r.ok) << c.text;
-        EXPECT_EQ(r.error_pos, c.pos) << c.text << ": " << r.error;
-        EXPECT_FALSE(r.error.empty());
+        ASSERT_FALSE(r.ok()) << c.text;
+        EXPECT_EQ(r.error().pos, c.pos) << c.text << ": " << r.message();
+        EXPECT_FALSE(r.message().empty());
     }
 }
 

@@ -16,7 +16,7 @@ std::string read(std::string_view text, ModelCommand& out) {
     if (!c.expect('(') || !c.expectWord(head, "a command") ||
         !(isModelCommandHead(head) ? readModelCommand(c, head, out) : c.fail("unknown")) ||
         !c.expectEnd())
-        return c.error() ? c.error()->message + " at " + std::to_string(c.error()->pos) : "?";
+        return c.error() ? c.error()->message + " at " + std::to_string(c.error()->pos.value_or(0)) : "?";
     return "";
 }
 

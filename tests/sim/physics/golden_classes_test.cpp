@@ -21,11 +21,11 @@ class GoldenClass : public ::testing::TestWithParam<const char*> {};
 TEST_P(GoldenClass, EveryQuantityWithinTolerance) {
     const std::string path = kDir + GetParam() + ".jsonl";
     auto loaded = loadTrace(path);
-    ASSERT_TRUE(std::holds_alternative<Trace>(loaded)) << std::get<Error>(loaded).message;
-    const Trace& t = std::get<Trace>(loaded);
+    ASSERT_TRUE(loaded.ok()) << loaded.message();
+    const Trace& t = *loaded;
     auto hs = loadHandshake(handshakePathFor(path));
-    ASSERT_TRUE(std::holds_alternative<Handshake>(hs));
-    const auto& h = std::get<Handshake>(hs);
+    ASSERT_TRUE(hs.ok());
+    const auto& h = *hs;
     ASSERT_EQ(h.types.size(), 18u);
     const auto model = physics::Model::withTypes(h.server, h.types);
     std::set<std::string> cases;

@@ -20,16 +20,16 @@ const std::string kExtraDir = std::string(RC2D_SOURCE_DIR) + "/tests/sim/physics
 
 physics::Model modelFor(const std::string& trace_path) {
     auto hs = loadHandshake(handshakePathFor(trace_path));
-    EXPECT_TRUE(std::holds_alternative<Handshake>(hs));
-    const auto& h = std::get<Handshake>(hs);
+    EXPECT_TRUE(hs.ok());
+    const auto& h = *hs;
     EXPECT_EQ(h.types.size(), 18u);
     return physics::Model::withTypes(h.server, h.types);
 }
 
 Trace load(const std::string& path) {
     auto t = loadTrace(path);
-    if (auto* e = std::get_if<Error>(&t)) ADD_FAILURE() << path << ":" << e->line << ": " << e->message;
-    return std::get<Trace>(t);
+    if (!t) ADD_FAILURE() << t.error().inFile(path).describe();
+    return *t;
 }
 
 void printReport(const ReplayReport& rep) {

@@ -139,8 +139,8 @@ KsResult compare(const Trace& t, const physics::Model& server_model, const physi
 
 physics::Model noisyModel() {
     auto hs = loadHandshake(handshakePathFor(kPath));
-    EXPECT_TRUE(std::holds_alternative<Handshake>(hs));
-    const auto& h = std::get<Handshake>(hs);
+    EXPECT_TRUE(hs.ok());
+    const auto& h = *hs;
     // The noisy run used the default noise: ball_rand 0.05, player_rand 0.1, kick_rand 0.1.
     EXPECT_DOUBLE_EQ(h.server.ball_rand, 0.05);
     EXPECT_DOUBLE_EQ(h.server.player_rand, 0.1);
@@ -149,8 +149,8 @@ physics::Model noisyModel() {
 
 Trace loadNoisy() {
     auto t = loadTrace(kPath);
-    EXPECT_TRUE(std::holds_alternative<Trace>(t));
-    return std::get<Trace>(t);
+    EXPECT_TRUE(t.ok());
+    return *t;
 }
 
 TEST(NoisyPhysics, OneStepResidualsFollowTheServersDistribution) {

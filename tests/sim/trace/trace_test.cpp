@@ -13,11 +13,11 @@ namespace {
 
 physics::PlayerCommands cmds(std::vector<std::string> t) {
     auto r = parseCommands(t);
-    if (auto* e = std::get_if<Error>(&r)) {
-        ADD_FAILURE() << e->message;
+    if (!r) {
+        ADD_FAILURE() << r.message();
         return {};
     }
-    return std::get<physics::PlayerCommands>(r);
+    return *r;
 }
 
 TEST(TraceReader, CommandsFirstBodyCommandAndFirstTurnNeckWin) {
@@ -33,20 +33,19 @@ TEST(TraceReader, CommandsFirstBodyCommandAndFirstTurnNeckWin) {
     EXPECT_EQ(bd.right, (physics::Dash{80, -30}));
     auto t = cmds({"(tackle 45 on)"});
     EXPECT_EQ(std::get<physics::Tackle>(t.body), (physics::Tackle{45, true}));
-    EXPECT_TRUE(std::holds_alternative<Error>(parseCommands({"(kick 10)"})));
+    EXPECT_FALSE(parseCommands({"(kick 10)"}).ok());
 }
 
 TEST(TraceReader, MalformedCommandsAreErrors) {
     // Commands the model ignores are skipped, but only when they are one balanced command.
-    EXPECT_TRUE(std::holds_alternative<physics::PlayerCommands>(
-        parseCommands({"(say \"a)b\")", "(change_view wide high)"})));
+    EXPECT_TRUE(parseCommands({"(say \"a)b\")", "(change_view wide high)"}).ok());
     for (const char* bad : {"", "dash 10", "(dash 10", "(dash 10) (turn 5)", "(turn x)",
                             "(turn 1e400)", "(kick 10 (20))", "(dash (l 10 0) (l 20 0))",
                             "(dash (x 10 0))", "(dash (l 10))", "(say \"a)", "(change_view (wide)",
                             "(turn_neck 10 20)", "(tackle 10 on 3)", "(move 1)"}) {
         const auto r = parseCommands({bad});
-        ASSERT_TRUE(std::holds_alternative<Error>(r)) << bad;
-        EXPECT_NE(std::get<Error>(r).message.find(bad), std::string::npos) << bad;
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_NE(r.message().find(bad), std::string::npos) << bad;
     }
 }
 
@@ -60,15 +59,15 @@ TEST(TraceReader, BadLineIsReportedWithItsNumber) {
         out << "{\"scenario\": \"x\", \"before\": {}}\n";
     }
     auto r = loadTrace(path);
-    ASSERT_TRUE(std::holds_alternative<Error>(r));
-    EXPECT_EQ(std::get<Error>(r).line, 3);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().line, 3u);
     std::remove(path.c_str());
 }
 
 TEST(TraceReader, HandshakeGivesTheEighteenTypesAndTheNoiseFreeSettings) {
     auto h = loadHandshake(std::string(RC2D_TEST_DATA_DIR) + "/physics/noisefree_player_handshake.txt");
-    ASSERT_TRUE(std::holds_alternative<Handshake>(h));
-    const auto& hs = std::get<Handshake>(h);
+    ASSERT_TRUE(h.ok());
+    const auto& hs = *h;
     ASSERT_EQ(hs.types.size(), 18u);
     EXPECT_DOUBLE_EQ(hs.server.ball_rand, 0.0);
     EXPECT_TRUE(hs.server.team_actuator_noise);
