@@ -96,8 +96,8 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
         pv.age = std::max(0, wm.time() - p.time_seen);
         // A teammate's type from the substitution notices (our coach's types); else the
         // server's automatic assignment at the first kick-off.
-        const int notice = p.teammate ? wm.teammateType(p.unum) : -1;
-        pv.type_index = p.type >= 0 ? p.type : notice >= 0 ? notice : autoAssignedType(wm, p.unum);
+        const std::optional<int> notice = p.teammate ? wm.teammateType(p.unum) : std::nullopt;
+        pv.type_index = p.type >= 0 ? p.type : notice ? *notice : autoAssignedType(wm, p.unum);
         if (p.vel_known) pv.vel = wm.toWorld(p.vel);
         if (p.body_rad) pv.body_rad = wm.toWorldRad(*p.body_rad);
         if (p.teammate) {

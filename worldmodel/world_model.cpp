@@ -65,19 +65,26 @@ void WorldModel::onChangePlayerType(const net::ChangePlayerType& msg) {
     if (msg.unum >= 1 && msg.unum <= 11) teammate_types_[static_cast<std::size_t>(msg.unum)] = *msg.type;
 }
 
-int WorldModel::teammateType(int unum) const {
-    return unum >= 1 && unum <= 11 ? teammate_types_[static_cast<std::size_t>(unum)] : -1;
+std::optional<int> WorldModel::teammateType(int unum) const {
+    if (unum < 1 || unum > 11) return std::nullopt;
+    return teammate_types_[static_cast<std::size_t>(unum)];
 }
+
+namespace {
+
+/// The self's type index while the model may not know it yet (the player_type lines come
+/// after the init reply): the server's default type 0 until then.
+int knownTypeIndex(int type, const physics::Model& model) {
+    return type >= 0 && static_cast<std::size_t>(type) < model.types.size() ? type : 0;
+}
+
+}  // namespace
 
 double WorldModel::kickableArea() const {
-    const auto t = static_cast<std::size_t>(self_.type);
-    return t < model_.derived.size() ? model_.derived[t].kickable_area : 1.085;
+    return model_.derivedType(knownTypeIndex(self_.type, model_)).kickable_area;
 }
 
-double WorldModel::playerDecay() const {
-    const auto t = static_cast<std::size_t>(self_.type);
-    return t < model_.types.size() ? model_.types[t].player_decay : 0.4;
-}
+double WorldModel::playerDecay() const { return model_.type(knownTypeIndex(self_.type, model_)).player_decay; }
 
 physics::StepMode WorldModel::stepMode() const {
     if (play_mode_ == net::PlayMode::BeforeKickOff) return physics::StepMode::BeforeKickOff;

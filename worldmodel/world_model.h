@@ -109,8 +109,8 @@ public:
     double kickableArea() const;
     /// Our type's player_decay.
     double playerDecay() const;
-    /// A teammate's type as the last (change_player_type UNUM TYPE) said, -1 before any.
-    int teammateType(int unum) const;
+    /// A teammate's type as the last (change_player_type UNUM TYPE) said; none before any.
+    std::optional<int> teammateType(int unum) const;
     /// true if a see arrived in the current cycle.
     bool seeThisCycle() const { return see_time_ == time_ && have_time_; }
     /// true if a fullstate of the current cycle has set the belief.
@@ -138,7 +138,7 @@ private:
     physics::Model model_;
     physics::Model mean_model_;  // noise-free copy used for the mean prediction
     std::vector<params::PlayerType> types_;
-    std::array<int, 12> teammate_types_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};  // by unum
+    std::array<std::optional<int>, 12> teammate_types_{};  // by unum
     physics::Rng rng_{1};        // never drawn from by the noise-free mean model
     Landmarks landmarks_;
     std::string team_;

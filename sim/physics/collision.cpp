@@ -28,7 +28,7 @@ struct Accum {
 };
 
 double sizeOf(const Model& model, const PlayerState& p) {
-    return model.types[static_cast<std::size_t>(p.type_index)].player_size;
+    return model.type(p.type_index).player_size;
 }
 
 // calcCollisionPos: both objects placed symmetrically about their midpoint, half the summed

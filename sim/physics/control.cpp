@@ -22,7 +22,7 @@ double turnMomentDegFor(const Model& model, const PlayerState& self, double delt
 }
 
 double maxDashAccel(const Model& model, const PlayerState& self) {
-    const auto& t = model.types.at(static_cast<std::size_t>(self.type_index));
+    const auto& t = model.type(self.type_index);
     return params::maxDashAccel(model.server, t, t.effort_max);
 }
 

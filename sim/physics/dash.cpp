@@ -44,7 +44,7 @@ Vec2 legAccel(const Model& model, const PlayerState& p, const LegDash& leg, doub
     const auto& sp = model.server;
     const double raw = leg.power < 0.0 ? -consumed : consumed * 2.0;
     const double power = std::clamp(raw, sp.min_dash_power, sp.max_dash_power);
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     double mag = std::fabs(params::dashAccelMagnitude(type, p.effort, power, dashDirRate(sp, leg.dir_deg)));
     if (p.pos.y < 0.0) mag /= slownessFactor(model, p);
     Vec2 a = Vec2::polar(mag, detail::normAngle(p.body_rad + leg.dir_deg * kDeg2Rad));
@@ -65,7 +65,7 @@ DashShares dashShares(const Model& model, const PlayerState& p, const LegDash& l
     s.total = s.need_l + s.need_r;
     if (s.total < 1.0e-5) return s;
     s.any = true;
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     s.total = std::min(s.total, p.stamina + type.extra_stamina);
     return s;
 }
@@ -100,7 +100,7 @@ DashEffect dashOf(const Model& model, const PlayerState& p, bool left_active, co
     if (left_active) {
         e.rotates = true;
         if (!acc.same) {
-            const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+            const auto& type = model.type(p.type_index);
             const Vec2 unit = Vec2::polar(1.0, p.body_rad);
             e.omega_rad = (unit.dot(vel_l) - unit.dot(vel_r)) / (type.player_size * 2.0);
         }

@@ -11,7 +11,7 @@
 namespace rc2d::physics {
 
 double kickableArea(const Model& model, const PlayerState& player) {
-    return model.derived[static_cast<std::size_t>(player.type_index)].kickable_area;
+    return model.derivedType(player.type_index).kickable_area;
 }
 
 bool ballKickable(const Model& model, const BallState& ball, const PlayerState& player) {
@@ -20,7 +20,7 @@ bool ballKickable(const Model& model, const BallState& ball, const PlayerState& 
 }
 
 Vec2 heldBallPos(const Model& model, const PlayerState& goalie) {
-    const double gs = model.types[static_cast<std::size_t>(goalie.type_index)].player_size;
+    const double gs = model.type(goalie.type_index).player_size;
     return goalie.pos + Vec2::polar(gs + model.server.ball_size, goalie.body_rad);
 }
 
@@ -35,13 +35,13 @@ KickGeometry kickGeometry(const Model& model, const BallState& ball, const Playe
     const Vec2 rpos = ball.pos - p.pos;
     KickGeometry g;
     g.dir_diff = std::fabs(detail::normAngle(detail::heading(rpos) - p.body_rad));
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     g.dist_ball = detail::len(rpos) - type.player_size - model.server.ball_size;
     return g;
 }
 
 double powerRate(const Model& model, const PlayerState& p, const KickGeometry& g) {
-    return params::kickPowerRate(model.types[static_cast<std::size_t>(p.type_index)], g.dir_diff, g.dist_ball);
+    return params::kickPowerRate(model.type(p.type_index), g.dir_diff, g.dist_ball);
 }
 
 }  // namespace
@@ -70,7 +70,7 @@ void applyKick(const Model& model, BallState& ball, int index, PlayerState& p, c
     const double power = std::clamp(k.power, sp.minpower, sp.maxpower);
     const double dir = std::clamp(k.dir_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
     const KickGeometry g = kickGeometry(model, ball, p);
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     Vec2 accel = Vec2::polar(power * powerRate(model, p, g), dir + p.body_rad);
     // Kick noise (akiyama 2008): radius kick_rand * power/maxpower * (pos_rate + speed_rate).
     const double pos_rate = 0.5 + 0.25 * (g.dir_diff / std::numbers::pi + g.dist_ball / type.kickable_margin);

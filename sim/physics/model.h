@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "sim/geom/vec2.h"
 #include "sim/params/player_type.h"
 #include "sim/params/server_params.h"
+#include "sim/check/assert.h"
 
 namespace rc2d::physics {
 
@@ -21,6 +23,13 @@ struct Model {
     geom::Vec2 wind;
     double wind_rand = 0.0;
 
+    /// The type with index `i` (a player's type_index). Every producer of a type index clamps
+    /// it into the table when it learns the type (world model, perception, situations), so an
+    /// index outside is an invariant violation: RC2D_ASSERT, then type 0 (never a throw).
+    const params::PlayerType& type(int i) const { return types[checkedIndex(i)]; }
+    /// The derived values of the type with index `i` (as type()).
+    const params::DerivedType& derivedType(int i) const { return derived[checkedIndex(i)]; }
+
     /// Model with only type 0 from the given server parameters.
     static Model withDefaultType(const params::ServerParams& sp);
     /// Model from explicit types (e.g. the 18 (player_type ...) lines of a handshake).
@@ -28,6 +37,13 @@ struct Model {
     /// A copy with every noise source off (ball_rand = player_rand = kick_rand = 0, wind off,
     /// every type's kick_rand 0): the benchmark's noise-free setting.
     Model noiseFree() const;
+
+private:
+    std::size_t checkedIndex(int i) const {
+        const bool inside = i >= 0 && static_cast<std::size_t>(i) < types.size();
+        RC2D_ASSERT(inside, "player type index outside the model's types");
+        return inside ? static_cast<std::size_t>(i) : 0;
+    }
 };
 
 /// A noise-free copy of a model (Model::noiseFree), rebuilt only when the source model changes

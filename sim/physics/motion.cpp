@@ -175,7 +175,7 @@ void moveBall(const Model& model, BallState& ball, Rng& rng) {
 
 void movePlayer(const Model& model, PlayerState& p, Rng& rng) {
     const auto& sp = model.server;
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     // Player::maxAccel / maxSpeed: the slowness factor applies while y < 0 (before moving).
     const double slow = slownessFactor(model, p);
     // Player::updateAngle: the turn / turn_neck / dash rotation take effect now.

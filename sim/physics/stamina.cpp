@@ -10,7 +10,7 @@ namespace rc2d::physics::detail {
 
 void updateStamina(const Model& model, PlayerState& p) {
     const auto& sp = model.server;
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     // Thresholds are fractions of stamina_max; recovery never rises within a half.
     if (p.stamina <= params::recoveryDropStamina(sp)) {
         if (p.recovery > sp.recover_min) p.recovery -= sp.recover_dec;

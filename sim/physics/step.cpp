@@ -198,7 +198,7 @@ void stepSolo(const Model& model, BallState& ball, PlayerState& player, const Bo
                 const bool top = player.pos.y < 0.0;
                 const SoloCache::Key key{l.power, l.dir_deg, shares.need_l, shares.need_r, shares.total,
                                          player.effort, player.body_rad,
-                                         model.types[static_cast<std::size_t>(player.type_index)].dash_power_rate,
+                                         model.type(player.type_index).dash_power_rate,
                                          sp.min_dash_power, sp.max_dash_power, sp.side_dash_rate,
                                          sp.back_dash_rate, top ? slownessFactor(model, player) : 1.0};
                 if (cache->valid_ && std::memcmp(cache->key_.data(), key.data(), sizeof key) == 0) {

@@ -13,7 +13,7 @@ namespace rc2d::physics::detail {
 namespace {
 
 const params::PlayerType& typeOf(const Model& model, const PlayerState& p) {
-    return model.types[static_cast<std::size_t>(p.type_index)];
+    return model.type(p.type_index);
 }
 
 // RArea(center (l/2, 0), size (l, w)).inArea for the rotated ball position.

@@ -19,7 +19,7 @@ double playerRand(const Model& model, const PlayerState& player) {
 
 double kickRand(const Model& model, const PlayerState& player) {
     const auto& sp = model.server;
-    double r = model.types[static_cast<std::size_t>(player.type_index)].kick_rand;
+    double r = model.type(player.type_index).kick_rand;
     if (sp.team_actuator_noise) {
         r *= player.side == Side::Left ? sp.kick_rand_factor_l : sp.kick_rand_factor_r;
     }
@@ -31,7 +31,7 @@ double turnDeltaRad(const Model& model, const PlayerState& player, double moment
     // damped by 1 + inertia_moment * |v| with the speed at receipt.
     const auto& sp = model.server;
     const double m = std::clamp(moment_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
-    const auto& type = model.types[static_cast<std::size_t>(player.type_index)];
+    const auto& type = model.type(player.type_index);
     return params::turnAngle(type, detail::len(player.vel), m);
 }
 
@@ -41,7 +41,7 @@ void applyTurn(const Model& model, PlayerState& p, const Turn& t, Rng& rng) {
     const auto& sp = model.server;
     const double r = playerRand(model, p);
     const double m = std::clamp(t.moment_deg, sp.minmoment, sp.maxmoment) * kDeg2Rad;
-    const auto& type = model.types[static_cast<std::size_t>(p.type_index)];
+    const auto& type = model.type(p.type_index);
     // Same operation order as Player::turn: (1 + noise) * moment / (1 + I |v|).
     p.pending_body_rad =
         normAngle(p.body_rad + params::turnAngle(type, detail::len(p.vel), (1.0 + rng.uniform(-r, r)) * m));

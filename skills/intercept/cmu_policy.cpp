@@ -11,7 +11,7 @@ namespace rc2d::skills {
 using geom::Vec2;
 
 void CmuPolicy::ensureRunTable(const physics::Model& model, int type_index) {
-    const auto& type = model.types.at(static_cast<std::size_t>(type_index));
+    const auto& type = model.type(type_index);
     const RunKey key{type.dash_power_rate,     type.player_decay,          type.effort_max,
                      type.player_speed_max,    model.server.max_dash_power,
                      model.server.player_accel_max};

@@ -59,7 +59,7 @@ void buildLearntActions(const ph::Model& model, const SimState& s,
         for (double d : cfg.dash_dirs_deg) out.push_back({ph::Dash{100.0, d}, 1.0, false});
     // Player::turn: achieved turn = moment / (1 + inertia_moment * |v|), moment clamped to
     // [minmoment, maxmoment]. Ask for whole multiples of turn_step_deg of achieved turn.
-    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    const auto& type = model.type(self.type_index);
     const double damp = params::turnDivisor(type, self.vel.norm());
     const double max_turn = model.server.maxmoment / damp;
     const double step = std::max(0.5, cfg.turn_step_deg);
@@ -78,7 +78,7 @@ void buildLearntActions(const ph::Model& model, const SimState& s,
 valuefn::KinematicParams kinematicParamsOf(const ph::Model& model, int type_index) {
     ph::PlayerState self;
     self.type_index = type_index >= 0 && static_cast<std::size_t>(type_index) < model.types.size() ? type_index : 0;
-    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    const auto& type = model.type(self.type_index);
     valuefn::KinematicParams p;
     p.ball_decay = model.server.ball_decay;
     p.player_decay = type.player_decay;

@@ -25,8 +25,8 @@ struct NewtonModel {
 
 InterceptDecision NewtonPolicy::decide(const InterceptContext& ctx) {
     const physics::Model& model = *ctx.model;
-    const auto& type = model.types.at(static_cast<std::size_t>(ctx.self.type_index));
-    const auto& derived = model.derived.at(static_cast<std::size_t>(ctx.self.type_index));
+    const auto& type = model.type(ctx.self.type_index);
+    const auto& derived = model.derivedType(ctx.self.type_index);
     NewtonModel m;
     m.b0 = ctx.ball.pos;
     m.v0 = ctx.ball.vel;

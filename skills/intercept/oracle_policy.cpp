@@ -134,7 +134,7 @@ void OraclePolicy::searchFamily(const InterceptContext& ctx, Plan& best) {
     const double r_kick = skills::kickableArea(model, ctx.self);
     const bool modern = ctx.action_set == ActionSet::Modern;
     const double p_decay =
-        model.types.at(static_cast<std::size_t>(ctx.self.type_index)).player_decay;
+        model.type(ctx.self.type_index).player_decay;
     ph::Rng rng(0);
     predictBall(model, ctx.ball, horizon, traj_);
     const SimState s0 = simStateOf(ctx);

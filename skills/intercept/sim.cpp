@@ -61,7 +61,7 @@ void predictBall(const ph::Model& model, const ph::BallState& ball, int horizon,
 void reachBoundTable(const ph::Model& model, const ph::PlayerState& self, int horizon,
                      std::vector<double>& out) {
     out.assign(static_cast<std::size_t>(horizon) + 1, 0.0);
-    const auto& type = model.types.at(static_cast<std::size_t>(self.type_index));
+    const auto& type = model.type(self.type_index);
     const double a = ph::maxDashAccel(model, self);
     // The slowness factor only ever lowers the cap (default 1), so the type's cap bounds it.
     const double vmax = type.player_speed_max;

@@ -65,7 +65,7 @@ TEST(TeamPlay, TheViewCarriesTheTypesTheNoticesGave) {
     EXPECT_EQ(wm.self().type, 7);
     EXPECT_NEAR(wm.playerDecay(), 0.435, 1e-12);
     EXPECT_EQ(wm.teammateType(5), 11);
-    EXPECT_EQ(wm.teammateType(3), -1);
+    EXPECT_FALSE(wm.teammateType(3).has_value());
 
     auto see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
     net::SeenPlayer mate;

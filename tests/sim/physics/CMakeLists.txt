@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-rc2d_test(test_physics_unit LABEL unit SOURCES physics_unit_test.cpp play_mode_test.cpp
+rc2d_test(test_physics_unit LABEL unit SOURCES physics_unit_test.cpp play_mode_test.cpp model_test.cpp
           command_parser_test.cpp solo_step_test.cpp
           LIBS rc2d::physics)
 rc2d_test(test_physics_golden LABEL golden SOURCES golden_test.cpp noisy_ks_test.cpp

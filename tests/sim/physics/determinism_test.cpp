@@ -112,7 +112,7 @@ std::uint64_t run(std::uint64_t seed, int steps, Counts* counts = nullptr) {
         const StepEvents ev = step(model, ball, players, cmds, physics_rng, in);
         if (counts) {
             counts->kicks += ev.kicked ? 1 : 0;
-            counts->catches += ev.caught_by >= 0 ? 1 : 0;
+            counts->catches += ev.caught_by.has_value() ? 1 : 0;
             for (const auto& p : players) {
                 counts->ball_collisions += p.collided_ball ? 1 : 0;
                 counts->player_collisions += p.collided_player ? 1 : 0;
