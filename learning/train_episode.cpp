@@ -103,6 +103,17 @@ int greedyEpisodeCycles(const ph::Model& model, const ph::Model& noise_free,
     return env.cycles();
 }
 
+void td1Update(valuefn::ValueFunction& v, const std::vector<TrainingEpisode>& eps, double rate,
+               const std::function<bool()>& stop) {
+    for (const auto& ep : eps) {
+        if (stop && stop()) return;
+        if (ep.truncated) continue;
+        const auto g = ep.returns();
+        for (std::size_t k = 0; k < ep.visited.size(); ++k)
+            v.update(skills::encodeSim(ep.visited[k].state), g[k], rate);
+    }
+}
+
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
     const std::size_t t = static_cast<std::size_t>(std::max(1, threads));
     if (t == 1 || n < 2) {

@@ -52,6 +52,13 @@ int greedyEpisodeCycles(const physics::Model& model, const physics::Model& noise
                         const skills::SimState& start, const valuefn::ValueFunction& v,
                         const skills::LearntActionConfig& cfg, physics::Rng& rng);
 
+/// Episode-based TD(1) (the paper's Algorithm 2): every visited state of each episode moves
+/// towards the realised cost-to-go of its episode with step `rate`, episodes in index order;
+/// truncated episodes (no realised return) are skipped. Stops between episodes once `stop`
+/// returns true (empty: never).
+void td1Update(valuefn::ValueFunction& v, const std::vector<TrainingEpisode>& eps, double rate,
+               const std::function<bool()>& stop = {});
+
 /// Calls fn(i) for i in [0, n) on `threads` threads, contiguous fixed chunks, so results that
 /// fn writes to slot i do not depend on timing (deterministic for any thread count).
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);

@@ -359,17 +359,7 @@ void Trainer::forEach(std::size_t n, const std::function<void(std::size_t)>& fn)
 }
 
 void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
-    // Episode-based TD(1) (the paper's Algorithm 2): every visited state moves towards the
-    // realised cost-to-go of its episode, episodes in index order.
-    for (const auto& ep : eps) {
-        if (stopping()) return;
-        if (ep.truncated) continue;  // no realised return to move towards
-        const auto g = ep.returns();
-        for (std::size_t k = 0; k < ep.visited.size(); ++k) {
-            const auto x = skills::encodeSim(ep.visited[k].state);
-            v_->update(x, g[k], cfg_.td_rate);
-        }
-    }
+    td1Update(*v_, eps, cfg_.td_rate, [this] { return stopping(); });
 }
 
 double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
