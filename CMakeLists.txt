@@ -27,6 +27,7 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nanoflann REQUIRED)
 
 include(cmake/Rc2dWarnings.cmake)
 include(cmake/Rc2dLayer.cmake)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev libboost-dev libboost-system-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev
-          nlohmann-json3-dev libtomlplusplus-dev zlib1g-dev python3 python3-matplotlib
+          nlohmann-json3-dev libtomlplusplus-dev zlib1g-dev libnanoflann-dev python3 python3-matplotlib
           python3-numpy)
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -8,42 +8,16 @@
 
 namespace rc2d::valuefn {
 
-CaseBaseValue::CaseBaseValue(Config c) : cfg_(c), radius_(c.merge_radius) {
+CaseBaseValue::CaseBaseValue(Config c) : cfg_(c), radius_(c.merge_radius), index_(c.dim) {
     cfg_.k = std::max(1, cfg_.k);
     cfg_.capacity = std::max(1, cfg_.capacity);
 }
 
-double CaseBaseValue::dist2(std::size_t i, std::span<const double> x) const {
-    const double* p = &pos_[i * static_cast<std::size_t>(cfg_.dim)];
-    double s = 0.0;
-    for (int j = 0; j < cfg_.dim; ++j) {
-        const double e = p[j] - x[static_cast<std::size_t>(j)];
-        s += e * e;
-    }
-    return s;
-}
-
 double CaseBaseValue::evaluate(std::span<const double> x) const {
-    const std::size_t n = size();
-    if (n == 0) return cfg_.initial_value;
-    // Keep the k best (squared distance, index) in a small sorted buffer: k is tiny.
-    constexpr int kMaxK = 32;
-    const int k = std::min<int>({cfg_.k, kMaxK, static_cast<int>(n)});
-    double bd[kMaxK] = {};
-    std::size_t bi[kMaxK] = {};
-    int have = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double d = dist2(i, x);
-        if (have == k && d >= bd[k - 1]) continue;
-        int j = have < k ? have++ : k - 1;
-        while (j > 0 && bd[j - 1] > d) {
-            bd[j] = bd[j - 1];
-            bi[j] = bi[j - 1];
-            --j;
-        }
-        bd[j] = d;
-        bi[j] = i;
-    }
+    if (size() == 0) return cfg_.initial_value;
+    double bd[CaseIndex::kMaxK];
+    std::size_t bi[CaseIndex::kMaxK];
+    const int have = index_.nearest(x, cfg_.k, bd, bi);
     if (bd[0] < 1e-18) return values_[bi[0]];
     double num = 0.0, den = 0.0;
     for (int j = 0; j < have; ++j) {
@@ -55,28 +29,20 @@ double CaseBaseValue::evaluate(std::span<const double> x) const {
 }
 
 void CaseBaseValue::update(std::span<const double> x, double target, double rate) {
-    const std::size_t n = size();
+    double bd = 0.0;
     std::size_t best = 0;
-    double bd = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-        const double d = dist2(i, x);
-        if (d < bd) {
-            bd = d;
-            best = i;
-        }
-    }
-    if (n > 0 && bd <= radius_ * radius_) {
+    if (size() > 0 && index_.nearest(x, 1, &bd, &best) == 1 && bd <= radius_ * radius_) {
         counts_[best] += 1.0;
         const double a = rate > 0.0 ? rate : 1.0 / counts_[best];
         values_[best] += a * (target - values_[best]);
         return;
     }
-    if (static_cast<int>(n) >= cfg_.capacity) {
+    if (static_cast<int>(size()) >= cfg_.capacity) {
         compact();
         update(x, target, rate);  // the radius grew: retry (terminates, radius is unbounded)
         return;
     }
-    pos_.insert(pos_.end(), x.begin(), x.begin() + cfg_.dim);
+    index_.add(x);
     values_.push_back(target);
     counts_.push_back(1.0);
 }
@@ -90,8 +56,9 @@ void CaseBaseValue::compact() {
         radius_ *= 1.25;
         std::vector<double> np, nv, nc;
         const double r2 = radius_ * radius_;
+        const auto pos = index_.points();
         for (std::size_t i = 0; i < size(); ++i) {
-            std::span<const double> xi(&pos_[i * d], d);
+            const auto xi = pos.subspan(i * d, d);
             std::size_t best = 0;
             double bd = std::numeric_limits<double>::infinity();
             for (std::size_t j = 0; j < nv.size(); ++j) {
@@ -118,7 +85,7 @@ void CaseBaseValue::compact() {
                 nc.push_back(counts_[i]);
             }
         }
-        pos_ = std::move(np);
+        index_.assign(np);
         values_ = std::move(nv);
         counts_ = std::move(nc);
     }
@@ -145,7 +112,7 @@ void CaseBaseValue::savePayload(ByteWriter& w) const {
     w.put<double>(cfg_.merge_radius);
     w.put<double>(cfg_.initial_value);
     w.put<double>(radius_);
-    w.putDoubles(pos_);
+    w.putDoubles(index_.points().data(), index_.points().size());
     w.putDoubles(values_);
     w.putDoubles(counts_);
 }
@@ -163,10 +130,10 @@ Result<std::unique_ptr<CaseBaseValue>> CaseBaseValue::fromPayload(ByteReader& r)
         return R::error("casebase: bad header");
     auto cb = std::make_unique<CaseBaseValue>(c);
     cb->radius_ = radius;
-    cb->pos_ = r.getDoubles();
+    cb->index_.assign(r.getDoubles());
     cb->values_ = r.getDoubles();
     cb->counts_ = r.getDoubles();
-    if (r.failed() || cb->pos_.size() != cb->values_.size() * static_cast<std::size_t>(c.dim) ||
+    if (r.failed() || cb->index_.points().size() != cb->values_.size() * static_cast<std::size_t>(c.dim) ||
         cb->counts_.size() != cb->values_.size())
         return R::error("casebase: case arrays truncated or inconsistent");
     return R(std::move(cb));

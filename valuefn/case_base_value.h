@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "valuefn/case_index.h"
 #include "valuefn/result.h"
 #include "valuefn/value_function.h"
 
@@ -12,7 +13,8 @@ namespace rc2d::valuefn {
 /// distance weights (exact on a stored point), and case-base management: an update within
 /// merge_radius of a case refines that case; farther away it adds a case; when the base is
 /// full the radius grows by 25% and cases closer than it are merged (count-weighted), so the
-/// base covers the visited region with at most `capacity` cases.
+/// base covers the visited region with at most `capacity` cases. Neighbours are found through
+/// a KD-tree (CaseIndex), exactly as a linear scan finds them: ties go to the older case.
 class CaseBaseValue final : public ValueFunction {
 public:
     struct Config {
@@ -43,12 +45,11 @@ public:
     const Config& config() const { return cfg_; }
 
 private:
-    double dist2(std::size_t i, std::span<const double> x) const;
     void compact();
 
     Config cfg_;
     double radius_;
-    std::vector<double> pos_;     ///< size()*dim, row-major
+    CaseIndex index_;             ///< the case positions and their kNN search
     std::vector<double> values_;
     std::vector<double> counts_;  ///< how many targets each case has absorbed
 };

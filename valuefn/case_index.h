@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace rc2d::valuefn {
+
+/// Exact k-nearest-neighbour search over a growing set of points in R^d, ordered by (squared
+/// Euclidean distance, insertion index): the same answer, bit for bit and ties included, as a
+/// linear scan that keeps the first of equal distances. A nanoflann KD-tree holds the points up
+/// to the last rebuild; points added since are scanned linearly until the tail is long enough
+/// to pay for a rebuild. The distance is summed in coordinate order, as the scan does.
+class CaseIndex {
+public:
+    static constexpr int kMaxK = 32;
+
+    explicit CaseIndex(int dim);
+    CaseIndex(const CaseIndex& o);
+    CaseIndex& operator=(const CaseIndex& o);
+    ~CaseIndex();
+
+    /// Replaces every point by `points` (row-major, dim per point) and rebuilds the tree.
+    void assign(std::span<const double> points);
+    /// Appends one point (index size() before the call).
+    void add(std::span<const double> p);
+    std::size_t size() const { return points_.size() / static_cast<std::size_t>(dim_); }
+    int dim() const { return dim_; }
+    /// Every point, row-major, in index order.
+    std::span<const double> points() const { return points_; }
+
+    /// The min(k, size(), kMaxK) nearest points to x in (distance², index) order: their squared
+    /// distances in d2[] and indices in idx[]. Returns how many. Thread-safe for concurrent
+    /// calls (no mutation, no allocation for d = 6).
+    int nearest(std::span<const double> x, int k, double* d2, std::size_t* idx) const;
+
+    /// The squared distance the search uses (coordinate order).
+    static double dist2(const double* a, const double* b, int dim) {
+        double s = 0.0;
+        for (int j = 0; j < dim; ++j) {
+            const double e = a[j] - b[j];
+            s += e * e;
+        }
+        return s;
+    }
+
+private:
+    struct Tree;
+    void rebuild();
+
+    int dim_;
+    std::vector<double> points_;
+    std::size_t built_ = 0;  ///< points [0, built_) are in the tree
+    std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace rc2d::valuefn
