@@ -20,6 +20,18 @@ GridValue::GridValue(std::vector<int> nodes, Mode mode, double initial_value)
     weights_.assign(total, 0.0);
 }
 
+namespace {
+
+/// std::lround for 0 <= u < 2^52 without the libm call (6% of a grid TD(1) episode): u - t is
+/// exact there, so the half-way test is the one lround makes (away from zero).
+std::size_t roundHalfUp(double u) {
+    auto t = static_cast<std::size_t>(u);
+    if (u - static_cast<double>(t) >= 0.5) ++t;
+    return t;
+}
+
+}  // namespace
+
 template <class Fn>
 void GridValue::forEachNode(std::span<const double> x, Fn&& fn) const {
     const std::size_t d = nodes_.size();
@@ -27,7 +39,7 @@ void GridValue::forEachNode(std::span<const double> x, Fn&& fn) const {
         std::size_t flat = 0;
         for (std::size_t i = 0; i < d; ++i) {
             const double u = std::clamp(x[i], 0.0, 1.0) * (nodes_[i] - 1);
-            flat += stride_[i] * static_cast<std::size_t>(std::lround(u));
+            flat += stride_[i] * roundHalfUp(u);
         }
         fn(flat, 1.0);
         return;

@@ -12,8 +12,10 @@ InterceptState encodeInterceptState(geom::Vec2 ball_pos, geom::Vec2 ball_vel,
     const double phi = rel.angleRad();  // 0 when the ball sits on the player (no direction)
     InterceptState s;
     s.dist = rel.norm();
-    const geom::Vec2 vb = ball_vel.rotated(-phi);
-    const geom::Vec2 vp = player_vel.rotated(-phi);
+    // One cos/sin pair for both velocities (the hot path of every lookahead).
+    const double c = std::cos(-phi), sn = std::sin(-phi);
+    const geom::Vec2 vb = ball_vel.rotated(c, sn);
+    const geom::Vec2 vp = player_vel.rotated(c, sn);
     const double a = geom::normalizeRad(body_rad - phi);
     const double m = a < 0.0 ? -1.0 : 1.0;  // mirror y so alpha >= 0
     s.alpha_rad = std::abs(a);

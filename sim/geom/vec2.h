@@ -35,10 +35,10 @@ struct Vec2 {
     /// z component of the 3-D cross product.
     constexpr double cross(Vec2 o) const { return x * o.y - y * o.x; }
     /// Rotated counter-clockwise (towards +y) by a radians.
-    Vec2 rotated(double a) const {
-        const double c = std::cos(a), s = std::sin(a);
-        return {x * c - y * s, x * s + y * c};
-    }
+    Vec2 rotated(double a) const { return rotated(std::cos(a), std::sin(a)); }
+    /// Rotated by the angle whose cosine and sine are c and s (to rotate several vectors by
+    /// one angle with one cos/sin pair).
+    Vec2 rotated(double c, double s) const { return {x * c - y * s, x * s + y * c}; }
 
     /// polar(r, theta) = (r cos theta, r sin theta), theta in radians.
     static Vec2 polar(double r, double theta_rad) {

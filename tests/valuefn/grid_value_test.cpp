@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 
 namespace rc2d::valuefn {
 namespace {
@@ -52,6 +53,18 @@ TEST(GridValue, SixDimensionalSizesFromTheConfig) {
     // Clamping: out-of-range states evaluate like the boundary.
     g.update(std::array{1.0, 1.0, 1.0, 1.0, 1.0, 1.0}, 3.0, 0.0);
     EXPECT_DOUBLE_EQ(eval(g, {2.0, 5.0, 1.0, 1.0, 3.0, 1.0}), 3.0);
+}
+
+TEST(GridValue, CellModeRoundsToTheNearestNodeLikeLround) {
+    // Node i holds value i; a probe at u = x * (nodes - 1) must land on node lround(u), also at
+    // the half-way points and just below them (0.49999999999999994 rounds down).
+    GridValue g({5}, GridValue::Mode::Cell, 0.0);
+    for (int i = 0; i < 5; ++i) g.update(std::array{i / 4.0}, double(i), 1.0);
+    for (double u : {0.0, 0.5, 1.5, 2.5, 3.5, 4.0, 0.49999999999999994, std::nextafter(2.5, 0.0),
+                     std::nextafter(1.5, 2.0), 3.2, 0.7}) {
+        const double x = u / 4.0;  // exact: a power of two
+        EXPECT_EQ(eval(g, {x}), double(std::lround(u))) << "u = " << u;
+    }
 }
 
 }  // namespace
