@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ private:
     std::uint64_t next_ = 0;
 };
 
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 void td1Episodes(benchmark::State& state, const char* config) {
     Td1Loop loop(config);
     const auto warmup = state.range(0);
@@ -67,11 +74,16 @@ void td1Episodes(benchmark::State& state, const char* config) {
          done += static_cast<std::int64_t>(loop.batchSize()))
         static_cast<void>(loop.batch());
     std::int64_t episodes = 0, cycles = 0;
+    const double cpu0 = processCpuSeconds();
     for (auto _ : state) {
         cycles += loop.batch();
         episodes += static_cast<std::int64_t>(loop.batchSize());
     }
+    const double cpu = processCpuSeconds() - cpu0;
     state.SetItemsProcessed(episodes);
+    // Load-independent: episodes per CPU second of all threads (wall rate on an idle machine
+    // with t threads: about t times this).
+    state.counters["episodes_per_cpu_s"] = cpu > 0.0 ? double(episodes) / cpu : 0.0;
     state.counters["cycles_per_episode"] = episodes > 0 ? double(cycles) / double(episodes) : 0.0;
     state.SetLabel(loop.value().describe());
 }
