@@ -84,8 +84,8 @@ EVAL_OPTS=(--situations "$SITS" --json)
 SITS_LABEL=$(basename "$SITS")
 [ "$LIMIT" -gt 0 ] && { EVAL_OPTS+=(--limit "$LIMIT"); SITS_LABEL="$SITS_LABEL (first $LIMIT)"; }
 [ "$THREADS" -gt 0 ] && EVAL_OPTS+=(--threads "$THREADS")
-LEARN_OPTS=(--quiet)
-[ "$THREADS" -gt 0 ] && LEARN_OPTS+=(--threads "$THREADS")
+LEARN_OPTS=()
+[ "$THREADS" -gt 0 ] && LEARN_OPTS=(--threads "$THREADS")
 log() { echo "[table1 $(date -u +%H:%M:%S)] $*" >&2; }
 
 # The row's config with the schedule of this table: `episodes` = the last column, iterations
@@ -132,8 +132,10 @@ for line in "${SELECTED[@]}"; do
       if [ "$done_eps" -lt "$col" ]; then
         log "$name: training $done_eps -> $col episodes"
         t0=$(date +%s)
+        # The trainer's progress line after every iteration, prefixed, and the whole log kept.
         "$RC2D" learn --config "$cfg" --out "$run" "${resume[@]}" --stop-after-episodes "$col" "${LEARN_OPTS[@]}" \
-          > "$run.learn.log" 2>&1 || { tail -5 "$run.learn.log" >&2; die "$name: rc2d learn failed (log: $run.learn.log)"; }
+          2>&1 | tee "$run.learn.log" | sed -u "s/^/[table1 $name] /" >&2 \
+          || die "$name: rc2d learn failed (log: $run.learn.log)"
         log "$name: $col episodes in $(( $(date +%s) - t0 )) s ($(tail -1 "$run.learn.log"))"
       fi
       got=$(stateField "$run/state.json" episodes)
