@@ -3,7 +3,7 @@
 # interface, with a versioned, checksummed file format. No physics: pure function approximation.
 file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 rc2d_library(valuefn SOURCES ${SOURCES} PUBLIC_LINK Eigen3::Eigen rc2d::geom rc2d::result
-             PRIVATE_LINK ZLIB::ZLIB)
+             PRIVATE_LINK ZLIB::ZLIB nanoflann::nanoflann)
 # The MLP's sigmoid loop vectorises only when the compiler may if-convert its clamp, i.e.
 # assumes floating-point comparisons do not trap (changes no value; valuefn/mlp_value.cpp).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -12,8 +12,10 @@ InterceptFrame interceptFrame(geom::Vec2 ball_pos, geom::Vec2 ball_vel, geom::Ve
     InterceptFrame f;
     f.phi = rel.angleRad();  // 0 when the ball sits on the player (no direction)
     f.dist = rel.norm();
-    f.ball_vel = ball_vel.rotated(-f.phi);
-    f.player_vel = player_vel.rotated(-f.phi);
+    // One cos/sin pair for both velocities (the hot path of every lookahead).
+    const double c = std::cos(-f.phi), sn = std::sin(-f.phi);
+    f.ball_vel = ball_vel.rotated(c, sn);
+    f.player_vel = player_vel.rotated(c, sn);
     return f;
 }
 
