@@ -30,22 +30,16 @@ TeamAction goalieKick(const Cycle& c, KickOptions o) {
     return {c.planner.clearance(c.v, o).command, "goalie_clear"};
 }
 
-// The goalie's own type, derived (its catch box lengths).
-params::DerivedType goalieType(const Cycle& c) {
+// The goalie's catch reach: the catch box can point anywhere within +-90 deg of the body, so a
+// ball within the (safe) box length is catchable (Player::goalieCatch).
+double catchReach(const Cycle& c) {
     const auto& types = c.model.types;
     const params::PlayerType t = (c.v.self.type_index >= 0 &&
                                   c.v.self.type_index < static_cast<int>(types.size()))
                                      ? types[static_cast<size_t>(c.v.self.type_index)]
                                      : params::PlayerType::defaultType(c.model.server);
-    return params::deriveType(c.model.server, t);
+    return params::deriveType(c.model.server, t).catchable_area_l_min;
 }
-
-// The goalie's catch reach: the catch box can point anywhere within +-90 deg of the body, so a
-// ball within the (safe) box length is catchable (Player::goalieCatch).
-double catchReach(const Cycle& c) { return goalieType(c).catchable_area_l_min; }
-
-// The longest catch reach, where the catch succeeds with some probability only.
-double catchReachMax(const Cycle& c) { return goalieType(c).catchable_area_l_max; }
 
 // Moves the goalie. Short or urgent moves are side/back dashes (no turn, the ball stays in
 // view); a longer run across the goal mouth turns first, since a side dash is only
@@ -125,11 +119,8 @@ TeamAction goalieDecision(const Cycle& c) {
     // A ball a teammate played last is kicked, not caught (back_pass), if we can.
     if (back_pass && c.kickable) return goalieKick(c, kickOptions(c));
     const double dist_ball = (v.ball.pos - v.self.pos).norm();
-    // A ball on its way in is worth a catch up to the stretched box length too (success
-    // falls linearly from l_min to l_max; a miss costs catch_ban_cycle, a goal costs more).
-    const double reach_now = crossing ? catchReachMax(c) : catchReach(c);
     if (ballInOwnArea(v.ball.pos) && (!back_pass || crossing) && v.ball.age <= 1 &&
-        dist_ball <= reach_now - 0.05 &&
+        dist_ball <= catchReach(c) - 0.05 &&
         v.time - c.memory.last_catch_time >= c.model.server.catch_ban_cycle) {
         const double rel =
             geom::normalizeRad((v.ball.pos - v.self.pos).angleRad() - v.self.body_rad);
@@ -147,11 +138,9 @@ TeamAction goalieDecision(const Cycle& c) {
         if (auto save = savePoint(c.reach, me, path, me.reach_radius, crossing->cycle)) {
             return goalieMove(c, save->point, 0.3, 100.0, true, "goalie_save");
         }
-        // Too late for a clean save by the estimate: run for the point of its path we miss by
-        // the least, without turning first (a turn is a cycle lost), the ball may still be
-        // caught or hit us.
-        const auto miss = nearestMiss(c.reach, me, path, me.reach_radius, crossing->cycle);
-        return goalieMove(c, miss.point, 0.3, 100.0, crossing->cycle <= 4, "goalie_dive");
+        // Too late for a clean save by the estimate: run for the crossing point anyway (turning
+        // first if the body points across the run), the ball may still hit us.
+        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, crossing->cycle <= 2, "goalie_dive");
     }
     if (c.race.self_is_fastest_mate && c.race.self) {
         // Only a loose ball in our area: going for a ball an opponent dribbles takes the

@@ -64,19 +64,4 @@ std::optional<SavePoint> savePoint(const ReachModel& reach, const Mover& goalie,
     return std::nullopt;
 }
 
-SavePoint nearestMiss(const ReachModel& reach, const Mover& goalie, const BallPath& path,
-                      double radius, int last_cycle) {
-    SavePoint best{path.pos, 0};
-    int best_deficit = 1 << 20;
-    for (int t = 0; t <= std::min(last_cycle, ReachModel::kMaxCycles); ++t) {
-        const Vec2 b = path.at(t, reach.ballDecay());
-        const int deficit = reach.cyclesToPoint(goalie, b, radius) - t;
-        if (deficit < best_deficit) {
-            best_deficit = deficit;
-            best = SavePoint{b, t};
-        }
-    }
-    return best;
-}
-
 }  // namespace rc2d::team

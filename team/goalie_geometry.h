@@ -33,11 +33,4 @@ struct SavePoint {
 std::optional<SavePoint> savePoint(const ReachModel& reach, const Mover& goalie,
                                    const BallPath& path, double radius, int last_cycle);
 
-/// When no point can be saved: the point of the path (up to `last_cycle`) that the goalie
-/// misses by the fewest cycles (reach.cyclesToPoint minus the ball's cycle; earlier points win
-/// ties). The ball may still be caught there, or hit him: a run to the goal-line crossing
-/// instead let shots pass 2-5 m from him (matches).
-SavePoint nearestMiss(const ReachModel& reach, const Mover& goalie, const BallPath& path,
-                      double radius, int last_cycle);
-
 }  // namespace rc2d::team

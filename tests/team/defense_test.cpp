@@ -358,35 +358,6 @@ TEST(Goalie, RunsToTheSavePointOfABallRollingIn) {
     EXPECT_FALSE(crossesOurGoal(BallPath{{-32.0, 4.0}, {-2.5, 2.0}}, 0.94, 7.01, 1.0, 50));
 }
 
-TEST(Goalie, DivesForThePathPointItMissesByLeastNotTheGoalLine) {
-    const auto m = defaultModel();
-    auto brain = makeBrain(m);
-    // A hard shot (3 m/cycle) from 10 m out on the right across to the far post, past a goalie who faces the
-    // field 1.5 m off the line (a match, cycles 4303-4309: the goalie turned, then ran for
-    // the goal line; the ball passed him 1.8 m away).
-    auto v = playOnView(m, 1, {-51.0, 4.0}, {-42.6, 9.0}, {-1.75, -2.45});
-    v.self.body_rad = 0.0;
-    v.opponents.push_back(player(9, {-41.6, 9.5}));
-    const BallPath path{v.ball.pos, v.ball.vel};
-    const auto crossing = crossesOurGoal(path, 0.94, 7.01, 1.0, 50);
-    ASSERT_TRUE(crossing);
-    ReachModel reach(m);
-    Mover me;
-    me.pos = v.self.pos;
-    me.body_rad = 0.0;
-    const double r = 0.9 * m.derived[0].catchable_area_l_min;
-    ASSERT_FALSE(savePoint(reach, me, path, r, crossing->cycle));
-    const auto miss = nearestMiss(reach, me, path, r, crossing->cycle);
-    const Vec2 line{-52.0, crossing->y};
-    // Nearer to him than the goal-line point, and missed by fewer cycles than it.
-    EXPECT_LT((miss.point - me.pos).norm(), (line - me.pos).norm());
-    EXPECT_LE(reach.cyclesToPoint(me, miss.point, r) - miss.cycle,
-              reach.cyclesToPoint(me, line, r) - crossing->cycle);
-    const auto a = brain.decide(v);
-    EXPECT_EQ(a.intent, "goalie_dive");
-    EXPECT_TRUE(is<physics::Dash>(a));  // no turn first
-}
-
 TEST(Goalie, CatchesATeammatesBallOnlyWhenItWouldGoIn) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
