@@ -116,7 +116,7 @@ TeamPlay::TeamPlay(TeamPlayConfig cfg)
     // Validate the formation and the intercept spec at start-up (exceptions allowed here).
     if (!cfg_.formation_path.empty()) {
         auto f = Formation::load(cfg_.formation_path);
-        if (auto* err = std::get_if<std::string>(&f)) throw std::runtime_error(*err);
+        if (!f) throw std::runtime_error(f.message());
     }
     (void)makePolicy(cfg_.interceptSpec());
 }
@@ -140,7 +140,7 @@ Decision TeamPlay::decide(const wm::WorldModel& wm, int slot) {
             Formation f = Formation::defaultFormation();
             if (!cfg_.formation_path.empty()) {
                 auto loaded = Formation::load(cfg_.formation_path);
-                if (auto* ok = std::get_if<Formation>(&loaded)) f = std::move(*ok);
+                if (loaded) f = std::move(*loaded);
             }
             brain_ = std::make_unique<TeamBrain>(model, std::move(f), makePolicy(cfg_.interceptSpec()));
             model_for_ = &model;

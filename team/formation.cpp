@@ -13,16 +13,16 @@
 namespace rc2d::team {
 namespace {
 
-std::string roleErr(int idx, const std::string& what) {
-    return "role " + std::to_string(idx + 1) + ": " + what;
+Error roleErr(int idx, const std::string& what) {
+    return Error("role " + std::to_string(idx + 1) + ": " + what);
 }
 
-std::variant<Vec2, std::string> readVec(const toml::node* n, const std::string& where) {
+Result<Vec2> readVec(const toml::node* n, const std::string& where) {
     const auto* arr = n ? n->as_array() : nullptr;
-    if (!arr || arr->size() != 2) return where + " must be an array of two numbers";
+    if (!arr || arr->size() != 2) return Error(where + " must be an array of two numbers");
     const auto x = (*arr)[0].value<double>();
     const auto y = (*arr)[1].value<double>();
-    if (!x || !y) return where + " must hold numbers";
+    if (!x || !y) return Error(where + " must hold numbers");
     return Vec2{*x, *y};
 }
 
@@ -33,12 +33,12 @@ const Formation& Formation::defaultFormation() {
     // loads it).
     static const Formation f = [] {
         auto r = fromToml(kDefaultFormationToml);
-        return std::get<Formation>(std::move(r));
+        return std::move(r.value());
     }();
     return f;
 }
 
-std::variant<Formation, std::string> Formation::fromToml(std::string_view text) {
+Result<Formation> Formation::fromToml(std::string_view text) {
     toml::table doc;
     try {
         // Start-up only: toml++ reports errors by exception; nothing here runs in the cycle.
@@ -46,13 +46,13 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
     } catch (const toml::parse_error& e) {
         std::ostringstream os;
         os << "formation: " << e.description() << " at line " << e.source().begin.line;
-        return os.str();
+        return Error(os.str());
     }
     Formation f;
     f.name_ = doc["name"].value_or<std::string>("unnamed");
     const bool mirror = doc["mirror"].value_or(false);
     const auto* roles = doc["role"].as_array();
-    if (!roles || roles->size() != 11) return std::string("formation: need exactly 11 [[role]]");
+    if (!roles || roles->size() != 11) return Error("formation: need exactly 11 [[role]]");
     for (int i = 0; i < 11; ++i) {
         const auto* t = (*roles)[static_cast<size_t>(i)].as_table();
         if (!t) return roleErr(i, "not a table");
@@ -65,13 +65,13 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
         else return roleErr(i, "unknown kind '" + kind + "'");
         r.pair = (*t)["pair"].value_or(i + 1);
         if (r.pair < 1 || r.pair > 11) return roleErr(i, "pair must be a unum 1..11");
-        auto k = readVec((*t)["kickoff"].node(), roleErr(i, "'kickoff'"));
-        if (auto* err = std::get_if<std::string>(&k)) return *err;
-        r.kickoff = std::get<Vec2>(k);
+        auto k = readVec((*t)["kickoff"].node(), roleErr(i, "'kickoff'").message);
+        if (!k) return k.error();
+        r.kickoff = *k;
         if (r.kickoff.x > 0.0) return roleErr(i, "kickoff x > 0");
         f.roles_[static_cast<size_t>(i)] = r;
     }
-    if (f.roles_[0].kind != RoleKind::Goalie) return std::string("role 1 must be the goalie");
+    if (f.roles_[0].kind != RoleKind::Goalie) return Error("role 1 must be the goalie");
     for (int i = 0; i < 11; ++i) {
         const int p = f.roles_[static_cast<size_t>(i)].pair;
         if (f.roles_[static_cast<size_t>(p - 1)].pair != i + 1) {
@@ -84,22 +84,22 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
         const auto* samples = doc[key].as_array();
         if (!samples && !required) continue;
         if (!samples || samples->size() < 3) {
-            return "formation: need at least 3 [[" + std::string(key) + "]]";
+            return Error("formation: need at least 3 [[" + std::string(key) + "]]");
         }
         for (size_t s = 0; s < samples->size(); ++s) {
             const std::string where = std::string(key) + " " + std::to_string(s + 1);
             const auto* t = (*samples)[s].as_table();
-            if (!t) return where + ": not a table";
+            if (!t) return Error(where + ": not a table");
             FormationSample fs;
             auto b = readVec((*t)["ball"].node(), where + ": 'ball'");
-            if (auto* err = std::get_if<std::string>(&b)) return *err;
-            fs.ball = std::get<Vec2>(b);
+            if (!b) return b.error();
+            fs.ball = *b;
             const auto* pos = (*t)["pos"].as_array();
-            if (!pos || pos->size() != 11) return where + ": 'pos' must hold 11 [x, y] pairs";
+            if (!pos || pos->size() != 11) return Error(where + ": 'pos' must hold 11 [x, y] pairs");
             for (size_t i = 0; i < 11; ++i) {
                 auto p = readVec(pos->get(i), where + ": pos " + std::to_string(i + 1));
-                if (auto* err = std::get_if<std::string>(&p)) return *err;
-                fs.slots[i] = std::get<Vec2>(p);
+                if (!p) return p.error();
+                fs.slots[i] = *p;
             }
             dst->samples.push_back(fs);
             if (mirror && fs.ball.y > 1e-9) {
@@ -116,21 +116,21 @@ std::variant<Formation, std::string> Formation::fromToml(std::string_view text) 
         for (const auto& s : dst->samples) balls.push_back(s.ball);
         auto tri = std::make_shared<const Delaunay>(balls);
         if (!tri->valid()) {
-            return "formation: the [[" + std::string(key) +
-                   "]] ball positions cannot be triangulated (duplicates, or all on one line)";
+            return Error("formation: the [[" + std::string(key) +
+                         "]] ball positions cannot be triangulated (duplicates, or all on one line)");
         }
         dst->triangulation = std::move(tri);
     }
     return f;
 }
 
-std::variant<Formation, std::string> Formation::load(const std::string& path) {
+Result<Formation> Formation::load(const std::string& path) {
     std::ifstream in(path);
-    if (!in) return "cannot open formation file " + path;
+    if (!in) return Error("cannot open formation file " + path);
     std::stringstream ss;
     ss << in.rdbuf();
     auto r = fromToml(ss.str());
-    if (auto* err = std::get_if<std::string>(&r)) return path + ": " + *err;
+    if (!r) return Error(path + ": " + r.message());
     return r;
 }
 

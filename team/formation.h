@@ -5,11 +5,11 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 #include "team/delaunay.h"
 #include "sim/geom/vec2.h"
+#include "sim/result/result.h"
 
 namespace rc2d::team {
 
@@ -45,9 +45,9 @@ public:
     /// The built-in 4-3-3 (config/formation.toml, compiled in).
     static const Formation& defaultFormation();
     /// Parses a formation TOML text (see config/formation.toml); an error names the field.
-    static std::variant<Formation, std::string> fromToml(std::string_view text);
+    static Result<Formation> fromToml(std::string_view text);
     /// Loads a formation file; an error names the file and the field.
-    static std::variant<Formation, std::string> load(const std::string& path);
+    static Result<Formation> load(const std::string& path);
 
     /// The role of a uniform number 1..11 (clamped).
     const Role& role(int unum) const;

@@ -56,8 +56,8 @@ std::function<int()> setupCoach(CLI::App& app) {
         rc2d::team::Formation formation = rc2d::team::Formation::defaultFormation();
         if (!args->formation.empty()) {
             auto f = rc2d::team::Formation::load(args->formation);
-            if (auto* err = std::get_if<std::string>(&f)) return rc2d::agent::fail("coach", *err);
-            formation = std::get<rc2d::team::Formation>(std::move(f));
+            if (!f) return rc2d::agent::fail("coach", f.message());
+            formation = std::move(*f);
         }
         auto log = coachLogger(*args);
         try {

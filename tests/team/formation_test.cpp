@@ -41,8 +41,8 @@ TEST(Delaunay, WeightsReproduceTheSamplePointsAndInterpolateLinearly) {
 
 TEST(Formation, TheShippedFileIsTheBuiltInDefault) {
     auto loaded = Formation::load(std::string(RC2D_SOURCE_DIR) + "/config/formation.toml");
-    ASSERT_TRUE(std::holds_alternative<Formation>(loaded)) << std::get<std::string>(loaded);
-    const Formation& f = std::get<Formation>(loaded);
+    ASSERT_TRUE(loaded) << loaded.message();
+    const Formation& f = *loaded;
     const Formation& d = Formation::defaultFormation();
     EXPECT_EQ(f.samples().size(), d.samples().size());
     for (int u = 1; u <= 11; ++u) {
@@ -120,13 +120,14 @@ TEST(Formation, OurBallSpreadsTheTeamAndPushesItUp) {
 
 TEST(Formation, BadFilesGiveAnError) {
     auto r = Formation::fromToml("name = \"x\"\n[[role]]\nkind = \"goalie\"\n");
-    ASSERT_TRUE(std::holds_alternative<std::string>(r));
-    EXPECT_NE(std::get<std::string>(r).find("11"), std::string::npos);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.message().find("11"), std::string::npos);
     auto bad = Formation::fromToml("name = [");
-    ASSERT_TRUE(std::holds_alternative<std::string>(bad));
-    EXPECT_NE(std::get<std::string>(bad).find("line"), std::string::npos);
+    ASSERT_FALSE(bad);
+    EXPECT_NE(bad.message().find("line"), std::string::npos);
     auto missing = Formation::load("/nonexistent/formation.toml");
-    ASSERT_TRUE(std::holds_alternative<std::string>(missing));
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.message().find("/nonexistent/formation.toml"), std::string::npos);
 }
 
 }  // namespace
