@@ -31,6 +31,33 @@ bool insidePitch(Vec2 p, double margin) {
     return std::abs(p.x) < pitch::kHalfLength - margin && std::abs(p.y) < pitch::kHalfWidth - margin;
 }
 
+// Where an opponent can be next cycle, and how far from there he gets the ball then.
+struct HoldThreat {
+    Vec2 at;
+    double radius;
+};
+
+// The opponents' next-cycle reach, once per decision: a dash and the kickable area, or a
+// tackle (about 1.7 m already wins it more often than not: tackle_exponent 6 over
+// tackle_dist 2), with the belief's age as slack. nullopt when one of them can play the ball
+// this very cycle (kick or tackle with ours): a soft touch then only loses the race (matches:
+// most holds that lost the ball were contested so, the ball leaving at 2-3 m/cycle).
+std::optional<std::vector<HoldThreat>> holdThreats(const physics::Model& model, const TeamView& v) {
+    const auto& sp = model.server;
+    std::vector<HoldThreat> threats;
+    threats.reserve(v.opponents.size());
+    for (const auto& op : v.opponents) {
+        const auto& t = typeOf(model, op.type_index);
+        const double slack = 0.1 * std::min(op.age, 10);
+        const double kickable = params::kickableArea(sp, t);
+        const double tackle = 0.85 * sp.tackle_dist;
+        if ((v.ball.pos - op.pos).norm() < std::max(kickable, tackle) + slack) return std::nullopt;
+        const double reach = kickable + params::maxDashAccel(sp, t, 1.0);
+        threats.push_back({op.pos + op.vel, std::max(reach, tackle) + 0.2 + slack});
+    }
+    return threats;
+}
+
 }  // namespace
 
 Mover moverOf(const ReachModel& rm, const PlayerView& p, bool goalie_area) {
@@ -284,31 +311,6 @@ std::optional<KickPlan> KickPlanner::bestDribble(const TeamView& v, const KickOp
     return best;
 }
 
-std::optional<double> KickPlanner::holdSafety(const TeamView& v, Vec2 spot) const {
-    const auto& model = reach_->model();
-    const auto& sp = model.server;
-    // Where each opponent can be next cycle, and how far from there he gets the ball then: a
-    // dash and his kickable area, or a tackle (about 1.7 m already wins it more often than
-    // not: tackle_exponent 6 over tackle_dist 2), with the belief's age as slack.
-    double safety = 10.0;
-    for (const auto& op : v.opponents) {
-        const auto& t = typeOf(model, op.type_index < 0 ? 0 : op.type_index);
-        const double slack = 0.1 * std::min(op.age, 10);
-        // He can play the ball this very cycle (kick or tackle with ours): a soft touch then
-        // only loses the race (matches: most holds that lost the ball were contested so, the
-        // ball leaving at 2-3 m/cycle).
-        if ((v.ball.pos - op.pos).norm() <
-            std::max(params::kickableArea(sp, t), 0.85 * sp.tackle_dist) + slack) {
-            return std::nullopt;
-        }
-        const double reach = params::kickableArea(sp, t) + params::maxDashAccel(sp, t, 1.0);
-        const double radius = std::max(reach, 0.85 * sp.tackle_dist) + 0.2 + slack;
-        safety = std::min(safety, (spot - (op.pos + op.vel)).norm() - radius);
-    }
-    if (safety <= 0.0) return std::nullopt;
-    return safety;
-}
-
 std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptions& o) const {
     if (!o.allow_hold) return std::nullopt;
     const auto& model = reach_->model();
@@ -316,6 +318,8 @@ std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptio
     const auto& me = typeOf(model, v.self.type_index);
     const double kickable = params::kickableArea(sp, me);
     const double body_clear = me.player_size + sp.ball_size + 0.15;  // no collision with us
+    const auto threats = holdThreats(model, v);
+    if (!threats) return std::nullopt;
     const Vec2 me_next = v.self.pos + v.self.vel;
     std::optional<KickPlan> best;
     for (double r : {0.55, 0.8}) {
@@ -328,13 +332,14 @@ std::optional<KickPlan> KickPlanner::bestHold(const TeamView& v, const KickOptio
             // The next kick must first stop what this one gives (the ball moves on at
             // vel * ball_decay): a ball moved round the body is slowed again next cycle.
             if (vel.norm() * sp.ball_decay > 0.8 * sp.ball_accel_max) continue;
-            const auto safety = holdSafety(v, spot);
-            if (!safety) continue;
+            double safety = 10.0;
+            for (const auto& th : *threats) safety = std::min(safety, (spot - th.at).norm() - th.radius);
+            if (safety <= 0.0) continue;
             auto plan = planFor(v, spot, vel.norm(), KickKind::Hold);
             if (!plan) continue;
             // A slow ball leaves the next kick its full strength.
-            plan->score = std::min(*safety, 3.0) - 0.5 * vel.norm();
-            plan->margin = static_cast<int>(*safety * 10.0);
+            plan->score = std::min(safety, 3.0) - 0.5 * vel.norm();
+            plan->margin = static_cast<int>(safety * 10.0);
             if (!best || plan->score > best->score) best = plan;
         }
     }

@@ -64,15 +64,16 @@ public:
     std::optional<KickPlan> bestPass(const TeamView& v, const KickOptions& o) const;
     /// The best dribble kick (a short kick ahead that we reach first), if any.
     std::optional<KickPlan> bestDribble(const TeamView& v, const KickOptions& o) const;
-    /// Keep the ball: a soft kick (or none) that leaves it next cycle inside our kickable area and out of every opponent's reach of the next cycle (a dash
-    /// plus the kickable area, the tackle area in front of one facing it), on the side away
-    /// from them; nullopt when no spot is safe. `margin` is the safety in decimetres.
+    /// Keep the ball: a soft kick that leaves it next cycle inside our kickable area and out of
+    /// every opponent's reach of the next cycle (a dash plus his kickable area, or a tackle),
+    /// on the side away from them; nullopt when no spot is safe or an opponent can play the
+    /// ball this cycle. `margin` is the safety in decimetres.
     std::optional<KickPlan> bestHold(const TeamView& v, const KickOptions& o) const;
     /// A hard kick away from danger (always possible unless the ball is not kickable).
     KickPlan clearance(const TeamView& v, const KickOptions& o) const;
-    /// The plan the player carries out: shoot, else pass, else dribble, else hold, else clear. A shot or
-    /// clearance that one kick can only make slow (the ball sits badly) becomes a preparing
-    /// kick first when no opponent is near (see prepareKick), as multi-step kicks do.
+    /// The plan the player carries out: shoot, else pass, else dribble, else hold, else clear.
+    /// A shot or clearance that one kick can only make slow (the ball sits badly) becomes a
+    /// preparing kick first when no opponent is near (see prepareKick), as multi-step kicks do.
     KickPlan choose(const TeamView& v, const KickOptions& o) const;
 
     /// A soft kick that puts the ball just in front of the player's next position, where the
@@ -93,9 +94,6 @@ public:
     std::optional<int> teammatesReach(const TeamView& v, const BallPath& path, int horizon) const;
 
 private:
-    /// How far (m) `spot` is outside every opponent's reach next cycle; nullopt when inside
-    /// one, or when one can play the ball this cycle.
-    std::optional<double> holdSafety(const TeamView& v, Vec2 spot) const;
     KickPlan chooseOneKick(const TeamView& v, const KickOptions& o) const;
     /// True when an opponent other than the goalie reaches the path within horizon.
     bool fieldPlayersReach(const TeamView& v, const BallPath& path, int horizon) const;

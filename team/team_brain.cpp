@@ -362,9 +362,9 @@ TeamAction playBall(const Cycle& c, const KickOptions& o) {
     if (plan.kind == KickKind::Hold) {
         if (c.memory.last_hold_time != c.v.time - 1) c.memory.hold_since = c.v.time;
         c.memory.last_hold_time = c.v.time;
-        return {plan.command, "hold"};
     }
-    if (plan.kind != KickKind::Dribble) c.memory.last_kick_time = c.v.time;
+    // A dribble or a hold keeps the ball: not a kick that sent it away.
+    if (plan.kind != KickKind::Dribble && plan.kind != KickKind::Hold) c.memory.last_kick_time = c.v.time;
     switch (plan.kind) {
         case KickKind::Shoot: return {plan.command, "shoot"};
         case KickKind::Pass: return {plan.command, "pass"};

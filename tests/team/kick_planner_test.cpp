@@ -106,9 +106,7 @@ TEST(KickPlanner, DribblesIntoSpaceAndClearsUnderPressure) {
     EXPECT_GT(d->target.x, 0.6);  // forwards, towards their goal
     EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Dribble);
     // Surrounded: every dribble loses the ball, there is no teammate: a clearance.
-    for (int i = 0; i < 8; ++i) {
-        v.opponents.push_back(player(i + 1, Vec2{0.6, 0.0} + Vec2::polar(1.6, i * geom::kPi / 4)));
-    }
+    v.opponents = test::ring(1, {0.6, 0.0}, 1.6);
     EXPECT_FALSE(kp.bestDribble(v, {}));
     EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Clear);
 }
@@ -162,7 +160,7 @@ TEST(KickPlanner, HoldsTheBallOnTheSideAwayFromThePresser) {
     EXPECT_NEAR((v.ball.pos + accel - h->target).norm(), 0.0, 1e-9);
     // Surrounded at 1.8 m: no spot within our reach is out of theirs.
     v.opponents.clear();
-    for (int i = 0; i < 8; ++i) v.opponents.push_back(player(i + 2, Vec2::polar(1.8, i * geom::kPi / 4)));
+    v.opponents = test::ring(2, {0.0, 0.0}, 1.8);
     EXPECT_FALSE(kp.bestHold(v, {}));
     KickOptions no;
     no.allow_hold = false;
@@ -179,9 +177,7 @@ TEST(KickPlanner, HoldsRatherThanClearsInMidfieldWhenNothingIsOn) {
     const ReachModel rm(m);
     const KickPlanner kp(rm);
     auto v = playOnView(m, 7, {0.0, 0.0}, {0.6, 0.0});
-    for (int i = 0; i < 8; ++i) {
-        v.opponents.push_back(player(i + 2, Vec2{0.6, 0.0} + Vec2::polar(3.2, i * geom::kPi / 4)));
-    }
+    v.opponents = test::ring(2, {0.6, 0.0}, 3.2);
     EXPECT_FALSE(kp.bestDribble(v, {}));
     EXPECT_EQ(kp.choose(v, {}).kind, KickKind::Hold);
     KickOptions no;

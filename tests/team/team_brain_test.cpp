@@ -46,9 +46,7 @@ TEST(TeamBrain, HoldsTheBallOnlyForAFewCycles) {
     const auto m = defaultModel();
     auto brain = makeBrain(m);
     auto v = playOnView(m, 7, {0.0, 0.0}, {0.6, 0.0});
-    for (int i = 0; i < 8; ++i) {
-        v.opponents.push_back(player(i + 2, Vec2{0.6, 0.0} + Vec2::polar(3.2, i * geom::kPi / 4)));
-    }
+    v.opponents = test::ring(2, {0.6, 0.0}, 3.2);
     for (int k = 0; k < detail::kMaxHoldCycles; ++k) {
         v.time = 100 + k;
         EXPECT_EQ(brain.decide(v).intent, "hold") << k;

@@ -3,6 +3,7 @@
 // Hand-made views for the team tests.
 
 #include <memory>
+#include <vector>
 
 #include "team/team_brain.h"
 #include "team/team_view.h"
@@ -26,6 +27,16 @@ inline PlayerView player(int unum, Vec2 pos, bool goalie = false) {
     p.goalie = goalie;
     p.type_index = 0;
     return p;
+}
+
+/// `n` opponents evenly on a circle of `radius` m round `centre`, unums from `first_unum`,
+/// the first one on the +x side.
+inline std::vector<PlayerView> ring(int first_unum, Vec2 centre, double radius, int n = 8) {
+    std::vector<PlayerView> out;
+    for (int i = 0; i < n; ++i) {
+        out.push_back(player(first_unum + i, centre + Vec2::polar(radius, i * 2.0 * geom::kPi / n)));
+    }
+    return out;
 }
 
 /// A play_on view for the left team: self `unum` at `self_pos`, ball at `ball`.
