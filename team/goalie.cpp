@@ -9,6 +9,7 @@
 
 #include "team/brain_cycle.h"
 #include "team/goalie_geometry.h"
+#include "team/goalie_save.h"
 #include "team/movement.h"
 
 namespace rc2d::team::detail {
@@ -132,11 +133,14 @@ TeamAction goalieDecision(const Cycle& c) {
     if (c.kickable) return goalieKick(c, kickOptions(c));
 
     if (crossing) {
-        // A ball on its way in: the first point of its path we can be at in time.
-        Mover me = moverOf(v.self);
-        me.reach_radius = catchReach(c) * 0.9;
-        if (auto save = savePoint(c.reach, me, path, me.reach_radius, crossing->cycle)) {
-            return goalieMove(c, save->point, 0.3, 100.0, true, "goalie_save");
+        // A ball on its way in: the earliest catch the physics of our moves allows (a turn
+        // and forward dashes, or dashes off the body axis), with a margin for belief errors.
+        physics::BallState ball;
+        ball.pos = v.ball.pos;
+        ball.vel = v.ball.vel;
+        if (auto save = planSave(c.plan_model, playerStateOf(c.model, v.self), ball,
+                                 catchReach(c) * 0.9, crossing->cycle)) {
+            return {save->command, "goalie_save"};
         }
         // Too late for a clean save by the estimate: run for the crossing point anyway (turning
         // first if the body points across the run), the ball may still hit us.

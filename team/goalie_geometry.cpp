@@ -55,13 +55,4 @@ std::optional<GoalLineCrossing> crossesOurGoal(const BallPath& path, double deca
     return std::nullopt;
 }
 
-std::optional<SavePoint> savePoint(const ReachModel& reach, const Mover& goalie,
-                                   const BallPath& path, double radius, int last_cycle) {
-    for (int t = 0; t <= std::min(last_cycle, ReachModel::kMaxCycles); ++t) {
-        const Vec2 b = path.at(t, reach.ballDecay());
-        if (reach.cyclesToPoint(goalie, b, radius) <= t) return SavePoint{b, t};
-    }
-    return std::nullopt;
-}
-
 }  // namespace rc2d::team

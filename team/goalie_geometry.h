@@ -24,13 +24,4 @@ std::optional<GoalLineCrossing> crossesOurGoal(const BallPath& path, double deca
                                                double goal_half_width, double margin,
                                                int horizon);
 
-/// The first point of the ball's path that the goalie can reach within `radius` (its catch
-/// reach) no later than the ball, before `last_cycle`; nullopt when it cannot be saved.
-struct SavePoint {
-    Vec2 point;  ///< m, the ball's position then
-    int cycle = 0;
-};
-std::optional<SavePoint> savePoint(const ReachModel& reach, const Mover& goalie,
-                                   const BallPath& path, double radius, int last_cycle);
-
 }  // namespace rc2d::team

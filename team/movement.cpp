@@ -18,20 +18,21 @@ const params::PlayerType& selfType(const physics::Model& m, const SelfView& s) {
     return m.types[static_cast<size_t>(s.type_index)];
 }
 
-physics::PlayerState stateOf(const physics::Model& m, const SelfView& self) {
+}  // namespace
+
+physics::PlayerState playerStateOf(const physics::Model& m, const SelfView& self) {
     physics::PlayerState ps;
     ps.pos = self.pos;
     ps.vel = self.vel;
-    ps.body_rad = self.body_rad;
-    ps.pending_body_rad = self.body_rad;
+    ps.body_rad = ps.pending_body_rad = self.body_rad;
+    ps.neck_rad = ps.pending_neck_rad = self.neck_rad;
     ps.stamina = self.stamina;
     ps.effort = self.effort;
     ps.type_index = std::clamp(self.type_index, 0, std::max(0, static_cast<int>(m.types.size()) - 1));
     ps.goalie = self.goalie;
+    ps.capacity = m.server.stamina_capacity;
     return ps;
 }
-
-}  // namespace
 
 bool obliqueDashBeatsTurn(const physics::Model& m, const SelfView& self, Vec2 target,
                           double power, double dir_deg) {
@@ -40,7 +41,7 @@ bool obliqueDashBeatsTurn(const physics::Model& m, const SelfView& self, Vec2 ta
     const double decay = t.player_decay;
     const double full = params::dashPowerAccel(t, power, self.effort);
     if (full <= 0.0) return false;
-    physics::PlayerState ps = stateOf(m, self);
+    physics::PlayerState ps = playerStateOf(m, self);
     // Over the cycles the run takes (2 to 8; about 1 m per cycle at full speed): turn now and
     // then dash straight at the target, or keep dashing off the body axis, re-aimed each cycle.
     // Short runs favour the dash (no cycle lost), long ones the turn (a straight dash is faster).
@@ -136,7 +137,7 @@ double dashPowerFor(const physics::Model& m, const SelfView& self, Effort effort
 physics::BodyCommand omniDashTo(const physics::Model& m, const SelfView& self, Vec2 target,
                                 double tolerance, double max_power) {
     if ((target - self.pos).norm() <= tolerance) return physics::NoCommand{};
-    const physics::PlayerState ps = stateOf(m, self);
+    const physics::PlayerState ps = playerStateOf(m, self);
     const Vec2 want = target - (self.pos + self.vel);  // what the dash must add
     double best_res = want.norm();
     physics::BodyCommand best = physics::NoCommand{};

@@ -7,6 +7,10 @@
 
 namespace rc2d::team {
 
+/// The physics state of self (post-step, as the view holds it; the type index clamped into the
+/// model's table), for simulating his own moves.
+physics::PlayerState playerStateOf(const physics::Model& m, const SelfView& self);
+
 /// The turn command that makes the body face direction dir_rad next cycle, with the moment
 /// scaled up for the current speed (Player::turn divides by 1 + inertia_moment * speed).
 physics::Turn turnTowards(const physics::Model& m, const SelfView& self, double dir_rad);

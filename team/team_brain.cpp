@@ -297,16 +297,7 @@ TeamAction intercept(const Cycle& c) {
     if (c.intercept) {
         // The post-step state as rc2d eval's episodes hold it (learn::playerStateOf), and the
         // same call (skills::decideIntercept): with an exact view the command is eval's.
-        physics::PlayerState self;
-        self.pos = v.self.pos;
-        self.vel = v.self.vel;
-        self.body_rad = self.pending_body_rad = v.self.body_rad;
-        self.neck_rad = self.pending_neck_rad = v.self.neck_rad;
-        self.stamina = v.self.stamina;
-        self.effort = v.self.effort;
-        self.type_index = v.self.type_index;
-        self.goalie = v.self.goalie;
-        self.capacity = c.model.server.stamina_capacity;
+        const physics::PlayerState self = playerStateOf(c.model, v.self);
         physics::BallState ball;
         ball.pos = v.ball.pos;
         ball.vel = v.ball.vel;
