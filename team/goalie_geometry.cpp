@@ -27,9 +27,13 @@ Vec2 goalieGuardPoint(Vec2 ball, double goal_half_width) {
     // about 0.5 m per cycle: stand where 1.2 m of catch reach plus that run covers the angle.
     const double lateral = std::sin(half_angle) - 0.5 / 2.7;
     double s = lateral > 0.02 ? 1.2 / lateral : 100.0;
-    // Not behind the goal line, and at most 5 m out of the goal.
+    // Not behind the goal line, and at most 2 m out of the goal: shots at the posts (4-16 m
+    // out, 2.3-3.0 m/cycle, the goalie reacting 1-2 cycles late), stepped through the save
+    // planner in the closed loop, were held 60% / 41% of the time (delay 1 / 2) with the goalie
+    // up to 5 m out and 67% / 53% with him up to 2 m out; the time he wins for the run
+    // outweighs the angle he gives away.
     const double s_line = (kGoalX + 0.5 - ball.x) / bis.x;
-    const double s_out = (kGoalX + 5.0 - ball.x) / bis.x;
+    const double s_out = (kGoalX + 2.0 - ball.x) / bis.x;
     s = std::clamp(s, std::max(0.0, s_out), std::max(0.0, s_line));
     Vec2 p = ball + bis * s;
     p.y = std::clamp(p.y, -goal_half_width + 0.3, goal_half_width - 0.3);

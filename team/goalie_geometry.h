@@ -9,7 +9,7 @@ namespace rc2d::team {
 
 /// Where the goalie waits for a ball at `ball` (own frame, our goal line at x = -52.5): on the
 /// bisector of the angle under which the ball sees the goal mouth, further out of the goal the
-/// closer the ball is (up to 6 m), never wider than the posts. m.
+/// closer the ball is (up to 2 m), never wider than the posts. m.
 Vec2 goalieGuardPoint(Vec2 ball, double goal_half_width);
 
 /// Where and when a freely rolling ball crosses our goal line (x = -52.5 - ball radius).

@@ -308,11 +308,11 @@ TEST(Defense, MarksTheOpponentsNearestOurGoalGoalSide) {
 
 TEST(Goalie, GuardPointStaysOnTheShotAngleBisector) {
     const double hw = 7.01;
-    // A central ball: on the goal's axis, out of the goal but at most 5 m.
+    // A central ball: on the goal's axis, out of the goal but at most 2 m.
     const Vec2 c = goalieGuardPoint({-30.0, 0.0}, hw);
     EXPECT_NEAR(c.y, 0.0, 1e-9);
     EXPECT_GT(c.x, -52.0);
-    EXPECT_LE(c.x, -47.5 + 1e-9);
+    EXPECT_LE(c.x, -50.5 + 1e-9);
     // The point is equally far from both ball-post lines (the bisector), for a ball off-centre.
     const Vec2 b{-40.0, 12.0};
     const Vec2 g = goalieGuardPoint(b, hw);

@@ -111,6 +111,37 @@ TEST(GoalieSave, EveryPlannedSaveIsMadeInTheClosedLoop) {
     EXPECT_EQ(planned_saved, planned);
 }
 
+// The goalie reacts a cycle late (the see after the kick shows the shot): at the guard point
+// he holds more shots aimed just inside the posts than on the same bisector 5 m out of the goal
+// (where the guard point used to stop).
+TEST(GoalieSave, TheGuardPointHoldsMorePostShotsThanFiveMetresOut) {
+    const auto m = defaultModel().noiseFree();
+    int at_guard = 0, further_out = 0;
+    for (double bx : {-44.0, -40.0, -36.0, -32.0}) {
+        for (double by : {-10.0, -4.0, 0.0, 4.0, 10.0}) {
+            for (double aim : {-6.5, -5.5, 5.5, 6.5}) {
+                for (double speed : {2.3, 2.7, 3.0}) {
+                    const Vec2 ball{bx, by};
+                    const Vec2 to = Vec2{-52.5, aim} - ball;
+                    const Vec2 vel = to * (speed / to.norm());
+                    // One cycle of the shot before the goalie moves.
+                    const Vec2 ball1 = ball + vel;
+                    const Vec2 vel1 = vel * m.server.ball_decay;
+                    const Vec2 g = goalieGuardPoint(ball, 7.01);
+                    const Vec2 dir = (ball - g) / (ball - g).norm();
+                    const Vec2 out = g + dir * ((-47.5 - g.x) / dir.x);
+                    const double face_g = geom::radToDeg((ball - g).angleRad());
+                    const double face_o = geom::radToDeg((ball - out).angleRad());
+                    at_guard += closedLoopSave(m, {g, {0.0, 0.0}, face_g, ball1, vel1}) >= 0;
+                    further_out += closedLoopSave(m, {out, {0.0, 0.0}, face_o, ball1, vel1}) >= 0;
+                }
+            }
+        }
+    }
+    std::printf("post shots held: %d at the guard point, %d 5 m out\n", at_guard, further_out);
+    EXPECT_GT(at_guard, further_out);
+}
+
 // A 20 m shot towards the far post with the goalie in the middle of his goal.
 TEST(GoalieSave, LongShotFromTheSide) {
     EXPECT_GE(closedLoopSave(defaultModel().noiseFree(), {{-50.0, 0.0}, {0.0, 0.0}, 0.0, {-32.0, 4.0}, {-2.5, -0.8}}), 1);
