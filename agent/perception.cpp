@@ -8,7 +8,6 @@
 
 #include "sim/physics/control.h"
 #include "sim/physics/step.h"
-#include "sim/pitch/dimensions.h"
 
 namespace rc2d::agent {
 
@@ -224,57 +223,12 @@ LookCommand LookPlanner::plan(const wm::WorldModel& wm, const physics::BodyComma
     return ballLost(wm) ? search(wm, next) : track(wm, next);
 }
 
-std::optional<LookCommand> LookPlanner::scanNearBall(const wm::WorldModel& wm, const Pose& next,
-                                                     int last_see) {
-    // A ball this close is reported by every see whatever the cone (visible_distance), so the
-    // cone is free for the players round us, whom a ball-centred narrow cone never shows (a
-    // defender facing his goal cleared into an opponent behind him). Only every other cycle:
-    // the see in between keeps the ball in the cone, where the server also reports its
-    // velocity, which the feel does not.
-    if (policy_ != ViewPolicy::Auto || narrow_only_ || !allowed(ViewWidth::Narrow)) return std::nullopt;
-    const int now = wm.time();
-    if (now - last_scan_ < 2) return std::nullopt;
-    const int k = ViewRules::nextSee(ViewWidth::Narrow, now, last_see) - now;
-    const auto& b = wm.ball();
-    const double sigma = std::sqrt(std::max(0.0, b.pos_cov.xx + b.pos_cov.yy));
-    const double dist = (ballAhead(wm, k) - next.pos).norm();
-    if (b.cycles_since_seen > 1 || dist + 3.0 * sigma > wm.serverParams().visible_distance - 0.5) {
-        return std::nullopt;
-    }
-    double best = 0.0, best_n = 0.0;
-    const double half = degToRad(ViewRules::halfAngleDeg(ViewWidth::Narrow));
-    for (double n = -kMaxNeckDeg; n <= kMaxNeckDeg + 1e-9; n += 5.0) {
-        const double head = next.body_rad + degToRad(n);
-        double w = 0.0;
-        for (int s = 0; s < kSectors; ++s) {
-            const double dir = sectorCentreRad(s);
-            if (!inCone(dir, head, half)) continue;
-            // Directions off the pitch show nobody worth knowing.
-            const Vec2 ahead = next.pos + Vec2::polar(15.0, dir);
-            const bool on_pitch = std::abs(ahead.x) < pitch::kHalfLength + 3.0 &&
-                                  std::abs(ahead.y) < pitch::kHalfWidth + 3.0;
-            const int seen = seen_at_[static_cast<std::size_t>(s)];
-            w += (on_pitch ? 1.0 : 0.2) * std::min(1.0, (now - seen) / kStaleCycles);
-        }
-        if (w > best + 1e-9 || (w > best - 1e-9 && std::abs(n) < std::abs(best_n))) {
-            best = w;
-            best_n = n;
-        }
-    }
-    // Worth it only when the cone shows something not seen for a while (2 of its 6 sectors
-    // stale).
-    if (best < 2.0) return std::nullopt;
-    last_scan_ = now;
-    return finish(wm, best_n, ViewWidth::Narrow, next, "scan");
-}
-
 LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
     const int now = wm.time();
     const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
     const auto& b = wm.ball();
     const wm::Cov2 pc = b.pos_cov;
     const wm::Cov2 vc = wm.ballVelCov();
-    if (auto scan = scanNearBall(wm, next, last_see)) return *scan;
     double best_n = 0.0;
     ViewWidth best_w = ViewWidth::Wide;
     bool found = false;

@@ -83,10 +83,6 @@ private:
     double bestLook(const wm::WorldModel& wm, double body_rad, bool neck_only,
                     double* best_head_rad, net::ViewWidth* best_width, double* best_neck_deg) const;
     LookCommand track(const wm::WorldModel& wm, const Pose& next);
-    /// With the ball close enough to be felt, every other cycle: the narrow cone over the
-    /// players round us seen least recently instead of the ball; nullopt to track the ball.
-    std::optional<LookCommand> scanNearBall(const wm::WorldModel& wm, const Pose& next,
-                                            int last_see);
     LookCommand search(const wm::WorldModel& wm, const Pose& next);
     LookCommand finish(const wm::WorldModel& wm, double head_rel_body_deg, net::ViewWidth w,
                        const Pose& next, const char* what) const;
@@ -98,7 +94,6 @@ private:
     int lost_since_ = -1;                  ///< cycle the current search began
     long observed_see_ = -1;               ///< WorldModel::seeCount() of the last see recorded
     bool narrow_only_ = false;             ///< this cycle: a see every cycle (pose uncertain)
-    int last_scan_ = kNever;               ///< cycle of the last scanNearBall look
 };
 
 }  // namespace rc2d::agent

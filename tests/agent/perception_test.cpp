@@ -103,38 +103,6 @@ TEST(LookPlanner, AimsTheNeckForTheBodyOfTheCommandSent) {
     EXPECT_NEAR(*cmd.turn_neck_deg, -20.0, 1.0);
 }
 
-// The ball 1 m ahead (within visible_distance, reported whatever the cone): the neck turns to
-// the players we have not seen, every other cycle, keeping a see every cycle; in between the
-// cone comes back to the ball. A ball 10 m away is always tracked.
-TEST(LookPlanner, ScansAroundWhenTheBallIsCloseEveryOtherCycle) {
-    WorldModel wm = startAt({0, 0}, 0.0, net::ViewWidth::Narrow);
-    wm.onSee(seeWithBall(0, {0, 0}, 0.0, net::ViewWidth::Narrow, Vec2{1.0, 0.0}));
-    ASSERT_TRUE(wm.ball().known);
-    LookPlanner look;
-    look.observe(wm);
-    const auto scan = look.plan(wm, physics::Turn{0.0});
-    EXPECT_STREQ(scan.what, "scan");
-    ASSERT_TRUE(scan.turn_neck_deg.has_value());
-    // The ball's own cone (-30..30) was just seen: the new one lies mostly outside it.
-    EXPECT_GE(std::abs(*scan.turn_neck_deg), 30.0);
-    EXPECT_FALSE(scan.view.has_value());  // still narrow: a see next cycle
-    // Next cycle (no new see yet in this test): back to the ball.
-    physics::PlayerCommands c;
-    c.turn_neck_deg = *scan.turn_neck_deg;
-    wm.onCommandsSent(c);
-    wm.onSenseBody(senseBody(1, net::ViewWidth::Narrow, *scan.turn_neck_deg));
-    wm.onSee(seeWithBall(1, {0, 0}, *scan.turn_neck_deg, net::ViewWidth::Narrow, Vec2{1.0, 0.0}));
-    look.observe(wm);
-    const auto back = look.plan(wm, physics::Turn{0.0});
-    EXPECT_STREQ(back.what, "track");
-
-    WorldModel far = startAt({0, 0}, 0.0, net::ViewWidth::Narrow);
-    far.onSee(seeWithBall(0, {0, 0}, 0.0, net::ViewWidth::Narrow, Vec2{10.0, 0.0}));
-    LookPlanner look2;
-    look2.observe(far);
-    EXPECT_STREQ(look2.plan(far, physics::Turn{0.0}).what, "track");
-}
-
 // A ball 150 degrees off the body: the neck reaches 90, so narrow (90 + 30) and normal
 // (90 + 60, the cone is open) cannot hold it; wide (90 + 90) can.
 TEST(LookPlanner, WidensTheViewWhenTheNeckCannotReach) {
