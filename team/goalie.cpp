@@ -42,18 +42,20 @@ double catchReach(const Cycle& c) {
     return params::deriveType(c.model.server, t).catchable_area_l_min;
 }
 
-// Moves the goalie. Short or urgent moves are side/back dashes (no turn, the ball stays in
-// view); a longer run across the goal mouth turns first, since a side dash is only
-// side_dash_rate as fast as a forward one.
-TeamAction goalieMove(const Cycle& c, Vec2 target, double tol, double power, bool urgent,
+// Moves the goalie the fastest way the physics allows (fastestMove): dashes off the body axis
+// keep the ball in view, a turn first pays on a longer run across the goal mouth (a side dash
+// is only side_dash_rate as fast as a forward one); within a metre the greedy one-dash step
+// settles on the spot. In the matches of the save planner's build the goalie stood a median
+// 1.7 m off his guard point when a shot that went in was struck (0.55 m for the shots that
+// did not).
+TeamAction goalieMove(const Cycle& c, Vec2 target, double tol, double power,
                       std::string_view intent) {
     const auto& v = c.v;
-    const Vec2 to = target - v.self.pos;
-    if (to.norm() > std::max(2.5, tol) && !urgent) {
-        const double diff = std::abs(geom::normalizeRad(to.angleRad() - v.self.body_rad));
-        if (diff > geom::degToRad(50.0) && diff < geom::degToRad(130.0)) {
-            return {turnTowards(c.model, v.self, to.angleRad()), intent};
-        }
+    const double dist = (target - v.self.pos).norm();
+    if (dist > std::max(1.0, tol)) {
+        const SavePlan run =
+            fastestMove(c.plan_model, playerStateOf(c.model, v.self), target, tol, power, 20);
+        if (!std::holds_alternative<physics::NoCommand>(run.command)) return {run.command, intent};
     }
     auto cmd = omniDashTo(c.model, v.self, target, tol, power);
     if (std::holds_alternative<physics::NoCommand>(cmd)) return faceBall(c);
@@ -74,8 +76,7 @@ TeamAction goalieDecision(const Cycle& c) {
                             v.ball.vel.norm() > 0.3;
         if (!c.kickable && kicked) {
             return goalieMove(c, goalieGuardPoint(v.ball.pos, goalHalfWidth(c)), 0.5,
-                              dashPowerFor(c.model, v.self, Effort::Normal), false,
-                              "goalie_guard");
+                              dashPowerFor(c.model, v.self, Effort::Normal), "goalie_guard");
         }
         if (!c.kickable) {
             const double tol = c.reach.reachRadius(moverOf(v.self)) * 0.6;
@@ -104,7 +105,7 @@ TeamAction goalieDecision(const Cycle& c) {
     const Vec2 guard = goalieGuardPoint(v.ball.pos, goalHalfWidth(c));
     if (!isPlayOn(m) && m != ModeKind::Unknown) {
         // Every other stopped mode: guard the goal.
-        return goalieMove(c, guard, 0.5, dashPowerFor(c.model, v.self, Effort::Normal), false,
+        return goalieMove(c, guard, 0.5, dashPowerFor(c.model, v.self, Effort::Normal),
                           "goalie_guard");
     }
 
@@ -144,7 +145,7 @@ TeamAction goalieDecision(const Cycle& c) {
         }
         // Too late for a clean save by the estimate: run for the crossing point anyway (turning
         // first if the body points across the run), the ball may still hit us.
-        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, crossing->cycle <= 2, "goalie_dive");
+        return goalieMove(c, {-52.0, crossing->y}, 0.3, 100.0, "goalie_dive");
     }
     if (c.race.self_is_fastest_mate && c.race.self) {
         // Only a loose ball in our area: going for a ball an opponent dribbles takes the
@@ -157,10 +158,10 @@ TeamAction goalieDecision(const Cycle& c) {
         }
         if (ballInOwnArea(meet) && first && !contested) return intercept(c);
     }
-    // Hurry only when a shot may come soon and we are well off the spot.
-    const bool hurry = v.ball.pos.x < -25.0 && (guard - v.self.pos).norm() > 1.5;
+    // Hurry when a shot may come soon and we are off the spot.
+    const bool hurry = v.ball.pos.x < -20.0 && (guard - v.self.pos).norm() > 1.0;
     const double power = dashPowerFor(c.model, v.self, hurry ? Effort::Sprint : Effort::Normal);
-    return goalieMove(c, guard, 0.5, power, false, "goalie_guard");
+    return goalieMove(c, guard, 0.5, power, "goalie_guard");
 }
 
 }  // namespace rc2d::team::detail

@@ -27,9 +27,9 @@ double relDeg(const ph::PlayerState& p, Vec2 target) {
 
 // The command of `way` towards `aim` in state s; `turned` says the turn phase is over.
 ph::BodyCommand wayCommand(const ph::Model& model, Way way, const skills::SimState& s, Vec2 aim,
-                           bool& turned) {
+                           bool& turned, double power) {
     switch (way) {
-        case Way::DashAt: return ph::Dash{model.server.max_dash_power, relDeg(s.self, aim)};
+        case Way::DashAt: return ph::Dash{power, relDeg(s.self, aim)};
         case Way::TurnThenDash: {
             if (!turned) {
                 const skills::TurnTolerance tight{false, geom::degToRad(3.0)};
@@ -37,7 +37,7 @@ ph::BodyCommand wayCommand(const ph::Model& model, Way way, const skills::SimSta
                 if (std::holds_alternative<ph::Turn>(cmd)) return cmd;
                 turned = true;
             }
-            return ph::Dash{model.server.max_dash_power, 0.0};
+            return ph::Dash{power, 0.0};
         }
         case Way::Stand: return ph::NoCommand{};
     }
@@ -69,7 +69,8 @@ std::optional<SavePlan> planSave(const ph::Model& model, const ph::PlayerState& 
             ph::BodyCommand first = ph::NoCommand{};
             const int limit = best ? best->cycle - 1 : last_cycle;
             for (int j = 1; j <= limit; ++j) {
-                const ph::BodyCommand cmd = wayCommand(model, way, s, aim, turned);
+                const ph::BodyCommand cmd =
+                    wayCommand(model, way, s, aim, turned, model.server.max_dash_power);
                 if (j == 1) first = cmd;
                 s.advance(model, cmd, rng);
                 if (ballCatchable(s.self, s.ball, catch_radius)) {
@@ -80,6 +81,36 @@ std::optional<SavePlan> planSave(const ph::Model& model, const ph::PlayerState& 
         }
         // An aim later than the best catch cannot beat it: every way is judged on all cycles.
         if (best && best->cycle <= t) break;
+    }
+    return best;
+}
+
+SavePlan fastestMove(const ph::Model& model, const ph::PlayerState& self, Vec2 target,
+                     double tolerance, double power, int horizon) {
+    ph::Rng rng(0);
+    skills::SimState start;
+    start.self = self;
+    start.ball.pos = self.pos + Vec2{1000.0, 0.0};  // out of the way: no collision
+    SavePlan best{ph::NoCommand{}, horizon + 1};
+    double best_left = (target - self.pos).norm();
+    for (Way way : {Way::DashAt, Way::TurnThenDash}) {
+        skills::SimState s = start;
+        bool turned = false;
+        ph::BodyCommand first = ph::NoCommand{};
+        for (int j = 1; j <= std::min(horizon, best.cycle - 1); ++j) {
+            const ph::BodyCommand cmd = wayCommand(model, way, s, target, turned, power);
+            if (j == 1) first = cmd;
+            s.advance(model, cmd, rng);
+            const double left = (target - s.self.pos).norm();
+            if (left <= tolerance) {
+                best = SavePlan{first, j};
+                break;
+            }
+            if (best.cycle > horizon && j == horizon && left < best_left) {
+                best_left = left;
+                best.command = first;
+            }
+        }
     }
     return best;
 }

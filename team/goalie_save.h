@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "sim/geom/vec2.h"
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
 #include "sim/physics/state.h"
@@ -29,5 +30,13 @@ bool ballCatchable(const physics::PlayerState& goalie, const physics::BallState&
 std::optional<SavePlan> planSave(const physics::Model& model, const physics::PlayerState& goalie,
                                  const physics::BallState& ball, double catch_radius,
                                  int last_cycle);
+
+/// The fastest of the same ways (dashes at `target` in its direction, or a turn to face it and
+/// forward dashes, at `power`) to within `tolerance` m of a fixed target, stepped through
+/// physics; `cycle` is horizon + 1 when neither gets there within `horizon` cycles (the
+/// command is then the one that ends nearest). For the goalie, whose side dashes
+/// (side_dash_rate) are slow: he turns for a long run across his goal.
+SavePlan fastestMove(const physics::Model& model, const physics::PlayerState& self,
+                     geom::Vec2 target, double tolerance, double power, int horizon);
 
 }  // namespace rc2d::team

@@ -147,6 +147,54 @@ TEST(GoalieSave, LongShotFromTheSide) {
     EXPECT_GE(closedLoopSave(defaultModel().noiseFree(), {{-50.0, 0.0}, {0.0, 0.0}, 0.0, {-32.0, 4.0}, {-2.5, -0.8}}), 1);
 }
 
+// The ball moved across (a pass from one wing to the other, 25 m out): the goalie reaches his
+// new guard point no later than by either way alone, re-aimed every cycle: dashing at it with
+// his body on the ball (side dashes), or turning to it and running.
+TEST(GoalieSave, GetsToANewGuardPointNoLaterThanEitherWayAlone) {
+    const auto m = defaultModel().noiseFree();
+    for (double y : {2.0, 4.0, 8.0, 15.0, 25.0}) {
+        const Vec2 old_ball{-30.0, -y}, ball{-30.0, y};
+        const Vec2 start = goalieGuardPoint(old_ball, 7.01);
+        const Vec2 goal = goalieGuardPoint(ball, 7.01);
+        auto run = [&](int way) {  // 0: the brain, 1: dash at it, 2: turn then dash
+            auto brain = makeBrain(m);
+            skills::SimState s;
+            s.self.pos = start;
+            s.self.body_rad = s.self.pending_body_rad = (old_ball - start).angleRad();
+            s.self.goalie = true;
+            s.self.capacity = m.server.stamina_capacity;
+            s.ball.pos = ball;
+            physics::Rng rng(1);
+            bool turned = false;
+            for (int k = 0; k < 40; ++k) {
+                if ((s.self.pos - goal).norm() <= 0.5) return k;
+                physics::BodyCommand cmd;
+                if (way == 0) {
+                    auto v = playOnView(m, 1, s.self.pos, s.ball.pos);
+                    v.time = 300 + k;
+                    v.self.vel = s.self.vel;
+                    v.self.body_rad = s.self.body_rad;
+                    cmd = brain.decide(v).body;
+                } else {
+                    const double rel = geom::radToDeg(
+                        geom::normalizeRad((goal - s.self.pos).angleRad() - s.self.body_rad));
+                    if (way == 2 && !turned && std::abs(rel) > 5.0) {
+                        cmd = skills::turnOrDash(m, s.self, goal, skills::TurnTolerance{false, geom::degToRad(5.0)});
+                    } else {
+                        turned = true;
+                        cmd = physics::Dash{100.0, way == 1 ? rel : 0.0};
+                    }
+                }
+                s.advance(m, cmd, rng);
+            }
+            return 40;
+        };
+        const int brain_k = run(0), dash_k = run(1), turn_k = run(2);
+        EXPECT_LE(brain_k, std::min(dash_k, turn_k)) << "ball at y " << y << ": dash " << dash_k
+                                                       << ", turn " << turn_k;
+    }
+}
+
 TEST(GoalieSave, PlanNeedsNoTurnForABallStraightAtHim) {
     const auto m = defaultModel().noiseFree();
     physics::PlayerState g;
