@@ -81,6 +81,7 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
     v.self.effort = me.effort;
     v.self.type_index = me.type;
     v.self.goalie = wm.goalie();
+    v.self.frozen = me.frozen_cycles;
     const auto& b = wm.ball();
     v.ball.known = b.known;
     v.ball.pos = wm.toWorld(b.pos);
@@ -100,6 +101,8 @@ TeamView makeTeamView(const wm::WorldModel& wm, int unum) {
         pv.type_index = p.type >= 0 ? p.type : notice ? *notice : autoAssignedType(wm, p.unum);
         if (p.vel_known) pv.vel = wm.toWorld(p.vel);
         if (p.body_rad) pv.body_rad = wm.toWorldRad(*p.body_rad);
+        // Seen tackling: somewhere in his tackle_cycles freeze, on average half of it left.
+        if (p.tackling) pv.frozen = std::max(0, wm.serverParams().tackle_cycles / 2 - pv.age);
         if (p.teammate) {
             if (p.unum == unum) continue;
             v.teammates.push_back(pv);

@@ -66,6 +66,7 @@ Mover moverOf(const ReachModel& rm, const PlayerView& p, bool goalie_area) {
     m.vel = p.vel;
     m.body_rad = p.body_rad;
     m.type_index = p.type_index < 0 ? 0 : p.type_index;
+    m.frozen = p.frozen;
     if (p.goalie && goalie_area) {
         const auto& t = typeOf(rm.model(), m.type_index);
         m.reach_radius = params::deriveType(rm.model().server, t).catchable_area_max;
@@ -79,6 +80,7 @@ Mover moverOf(const SelfView& s) {
     m.vel = s.vel;
     m.body_rad = s.body_rad;
     m.type_index = s.type_index;
+    m.frozen = s.frozen;
     return m;
 }
 

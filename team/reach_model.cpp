@@ -70,6 +70,9 @@ namespace {
 // Whether mover m can be within tol of target after n cycles (turns first, then dashes).
 bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, const params::PlayerType& type,
               Vec2 target, double tol, int n) {
+    // Frozen: he can neither move nor play the ball before the freeze ends (his velocity
+    // drifts on, as below).
+    if (n < m.frozen) return false;
     // Drift of the current velocity over n cycles.
     const double drift = physics::decayedTravel(decay, n);
     const Vec2 start = m.pos + m.vel * drift;
@@ -90,8 +93,9 @@ bool canReach(const ReachModel& rm, const Mover& m, int ti, double decay, const 
             turns = 1;
         }
     }
-    if (n - turns <= 0) return false;
-    return rm.dashDistance(ti, n - turns) >= dist;
+    const int busy = turns + m.frozen;
+    if (n - busy <= 0) return false;
+    return rm.dashDistance(ti, n - busy) >= dist;
 }
 
 }  // namespace

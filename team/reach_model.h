@@ -18,6 +18,7 @@ struct Mover {
     std::optional<double> body_rad;  ///< unknown body: one turn is assumed when needed
     int type_index = 0;              ///< index into Model::types (clamped when out of range)
     double reach_radius = 0.0;       ///< m; 0 = the type's kickable area
+    int frozen = 0;                  ///< cycles he stands still first (a tackle's freeze)
 };
 
 /// Straight-line ball prediction with the server's decay (MPObject::_inc without noise).

@@ -172,7 +172,10 @@ TeamAction TeamBrain::decide(const TeamView& world_view) {
         c.catchable = dist_ball <= 0.5 * (d.catchable_area_l_min + d.catchable_area_l_max);
     }
 
-    TeamAction a = decideMode(c);
+    // The server ignores every body command while a tackle's or a foul's freeze runs (series:
+    // about 370 of the 540 commands a match that sense_body did not count came within ten
+    // cycles of our own tackle); the neck still turns.
+    TeamAction a = v.self.frozen > 0 ? TeamAction{physics::NoCommand{}, "frozen"} : decideMode(c);
     mem.last_dash_cost = 0.0;
     if (const auto* d = std::get_if<physics::Dash>(&a.body)) mem.last_dash_cost = d->power;
     return a;

@@ -86,6 +86,9 @@ struct PlayerView {
     int type_index = -1;        ///< heterogeneous type id, -1 when unknown (type 0 assumed)
     bool goalie = false;
     int age = 0;                ///< cycles since the player was last seen
+    /// Cycles he is expected to stand frozen (seen tackling: every tackle freezes the
+    /// tackler for tackle_cycles), 0 when free.
+    int frozen = 0;
 };
 
 /// What the player knows about itself, in the server's world frame.
@@ -102,6 +105,7 @@ struct SelfView {
     double stamina_budget = 1e9;
     int type_index = 0;
     bool goalie = false;
+    int frozen = 0;             ///< cycles the server still ignores our body commands
 };
 
 /// The ball belief, in the server's world frame.

@@ -188,6 +188,7 @@ void WorldModel::onSenseBody(const net::SenseBody& sb) {
     self_.effort = sb.effort;
     self_.view_width = sb.view_width;
     self_.collided = sb.collision && (sb.collision->ball || sb.collision->player || sb.collision->post);
+    self_.frozen_cycles = std::max(sb.tackle.expires, sb.foul ? sb.foul->charged : 0);
     sb_speed_ = sb.speed;
     sb_speed_dir_deg_ = sb.speed_dir_deg;
     recomputeSelfVelocity();
@@ -335,6 +336,7 @@ void WorldModel::onSee(const net::See& see) {
         b.goalie = p.goalie;
         b.pos = self_.pos + Vec2::polar(*p.obs.dist, self_.headRad() + degToRad(p.obs.dir_deg));
         b.time_seen = time_;
+        b.tackling = p.tackling;
         if (!p.team) continue;  // side unknown: no use for team play
         next.push_back(b);
     }

@@ -32,6 +32,10 @@ struct SelfBelief {
     int type = 0;
     net::ViewWidth view_width = net::ViewWidth::Normal;
     bool collided = false;      ///< sense_body reported a collision this cycle
+    /// Cycles the server still ignores our body commands: a tackle's freeze (every tackle,
+    /// tackle_cycles) or a foul charge, from sense_body's (tackle (expires N)) and
+    /// (foul (charged N)).
+    int frozen_cycles = 0;
 
     /// Absolute head direction (rad).
     double headRad() const { return geom::normalizeRad(body_rad + neck_rad); }
@@ -60,6 +64,7 @@ struct PlayerBelief {
     std::optional<double> body_rad;  ///< absolute body direction (fullstate only)
     int type = -1;               ///< heterogeneous type id, -1 when unknown
     int time_seen = 0;
+    bool tackling = false;       ///< the see showed him tackling ('t'): frozen for a while
 };
 
 /// The agent's belief about itself and the ball, fed with parsed server messages and with

@@ -44,6 +44,23 @@ TEST(ReachModel, CyclesToBallMeetsARollingBall) {
     EXPECT_EQ(*rm.cyclesToBall(mv, ball, 50), 6);
 }
 
+// A tackler stands frozen for tackle_cycles: the ball rolling past him at cycles 1-3 is out
+// of his reach until the freeze ends, after which he chases it as if from where he stood.
+TEST(ReachModel, AFrozenPlayerStartsAfterTheFreeze) {
+    const auto m = test::defaultModel();
+    const ReachModel rm(m);
+    Mover mv;
+    mv.body_rad = 0.0;
+    const BallPath ball{{1.5, 0.0}, {0.5, 0.0}};  // 0.5 m/cycle away from him, straight ahead
+    ASSERT_TRUE(rm.cyclesToBall(mv, ball, 50).has_value());
+    EXPECT_LE(*rm.cyclesToBall(mv, ball, 50), 2);
+    mv.frozen = 6;
+    const auto t = rm.cyclesToBall(mv, ball, 50);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_GE(*t, 7);  // six cycles still, then at least a dash
+    EXPECT_EQ(rm.cyclesToPoint(mv, {0.5, 0.0}, 1.0), 6);  // already there: free at six
+}
+
 TEST(ReachModel, BallLeavingThePitchIsNeverReached) {
     const auto m = test::defaultModel();
     const ReachModel rm(m);

@@ -40,6 +40,26 @@ TEST(TeamBrain, FastestTeammateChasesTheOthersKeepFormation) {
               SupportOptions{}.radius + 1e-9);
 }
 
+// A teammate frozen after his tackle (seen tackling) is no candidate for the loose ball beside
+// him: we go for it instead of keeping our slot. While we are frozen ourselves, no body command
+// (the server would ignore it).
+TEST(TeamBrain, AFrozenTacklerLeavesTheBallToUs) {
+    const auto m = defaultModel();
+    auto v = playOnView(m, 7, {-2.0, -12.0}, {0.0, -8.0});
+    v.teammates.push_back(player(8, {0.0, -7.2}));
+    v.opponents.push_back(player(9, {15.0, -8.0}));
+    auto brain = makeBrain(m);
+    EXPECT_NE(brain.decide(v).intent, "chase");
+    v.teammates.back().frozen = 8;
+    auto brain2 = makeBrain(m);
+    EXPECT_EQ(brain2.decide(v).intent, "chase");
+    v.self.frozen = 3;
+    auto brain3 = makeBrain(m);
+    const auto a = brain3.decide(v);
+    EXPECT_EQ(a.intent, "frozen");
+    EXPECT_TRUE(std::holds_alternative<physics::NoCommand>(a.body));
+}
+
 TEST(TeamBrain, HoldsTheBallOnlyForAFewCycles) {
     // Nobody to pass to, a ring of opponents 3.2 m away: no dribble, but the ball can be kept
     // out of their reach for now. After kMaxHoldCycles cycles of holding, it is played.

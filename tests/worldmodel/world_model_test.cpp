@@ -60,6 +60,44 @@ TEST(WorldModel, TurnSentIsPredictedIntoTheBody) {
     EXPECT_NEAR(radToDeg(normalizeRad(wm.self().body_rad)), before + 60.0, 1e-6);
 }
 
+// sense_body's (tackle (expires N)) and (foul (charged N)) say how long body commands are
+// ignored; the larger counts.
+TEST(WorldModel, FreezeComesFromSenseBody) {
+    WorldModel wm = localisedAt({-10, 5}, 20.0);
+    EXPECT_EQ(wm.self().frozen_cycles, 0);
+    auto sb = senseBody(1);
+    sb.tackle.expires = 7;
+    wm.onSenseBody(sb);
+    EXPECT_EQ(wm.self().frozen_cycles, 7);
+    auto sb2 = senseBody(2);
+    sb2.tackle.expires = 2;
+    sb2.foul = net::SenseFoul{4, net::Card::None};
+    wm.onSenseBody(sb2);
+    EXPECT_EQ(wm.self().frozen_cycles, 4);
+    wm.onSenseBody(senseBody(3));
+    EXPECT_EQ(wm.self().frozen_cycles, 0);
+}
+
+// A player the see shows tackling ('t') keeps the flag in the belief (he is frozen a while).
+TEST(WorldModel, SeenTacklerIsMarked) {
+    WorldModel wm = localisedAt({-10, 5}, 0.0);
+    net::See see = rc2d::wm::test::synthSee({-10, 5}, 0.0, 60.0);
+    see.time = 0;
+    net::SeenPlayer p;
+    p.team = "Them";
+    p.unum = 4;
+    p.obs.dist = 5.0;
+    p.obs.dir_deg = 10.0;
+    p.tackling = true;
+    see.players.push_back(p);
+    p.unum = 5;
+    p.tackling = false;
+    see.players.push_back(p);
+    wm.onSee(see);
+    ASSERT_EQ(wm.players().size(), 2u);
+    for (const auto& b : wm.players()) EXPECT_EQ(b.tackling, b.unum == 4) << b.unum;
+}
+
 // A dash of 100 from rest moves type 0 by 0.6 m and leaves 0.24 m/cycle (§1.4); sense_body
 // reports the post-decay speed 0.24 in the head's direction.
 TEST(WorldModel, DashSentMovesThePositionByTheReportedVelocity) {
