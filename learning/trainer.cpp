@@ -17,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "learning/episode_codec.h"
 #include "learning/situations.h"
 #include "valuefn/value_file.h"
 #include "skills/intercept/mb_policy.h"
@@ -57,25 +58,6 @@ skills::SimState getSim(valuefn::ByteReader& r) {
     s.self.body_rad = r.get<double>();
     s.self.pending_body_rad = s.self.body_rad;
     s.self.type_index = r.get<std::int32_t>();
-    return s;
-}
-
-void putSituation(valuefn::ByteWriter& w, const Situation& s) {
-    w.put<std::int64_t>(s.id);
-    for (double v : {s.ball_x, s.ball_y, s.ball_vx, s.ball_vy, s.player_x, s.player_y, s.player_vx,
-                     s.player_vy, s.player_body_dir, s.stamina, s.effort, s.recovery})
-        w.put<double>(v);
-    w.put<std::int32_t>(s.player_type);
-}
-
-Situation getSituation(valuefn::ByteReader& r) {
-    Situation s;
-    s.id = r.get<std::int64_t>();
-    for (double* p : {&s.ball_x, &s.ball_y, &s.ball_vx, &s.ball_vy, &s.player_x, &s.player_y,
-                      &s.player_vx, &s.player_vy, &s.player_body_dir, &s.stamina, &s.effort,
-                      &s.recovery})
-        *p = r.get<double>();
-    s.player_type = r.get<std::int32_t>();
     return s;
 }
 
@@ -201,9 +183,11 @@ std::string curveCsv(const std::vector<CurvePoint>& curve) {
 }
 
 Trainer::Trainer(TrainConfig cfg, TrainRunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {
-    model_ = ph::Model::withDefaultType(params::ServerParams::v19Defaults());
-    nf_ = model_.noiseFree();
-    if (!cfg_.noisy) model_ = nf_;
+    auto models = trainingModels(cfg_.noisy);
+    model_ = std::move(models.world);
+    nf_ = std::move(models.plan);
+    if (!opt_.episode_pool) own_pool_ = std::make_unique<ThreadEpisodePool>(cfg_.threads);
+    pool_ = opt_.episode_pool ? opt_.episode_pool : own_pool_.get();
     sampler_ = std::make_unique<StartSampler>(cfg_.sampler, nf_);
     // The held-out set: canonical draws from their own seed, never used for training starts.
     heldout_ = generateSituations(cfg_.eval_count, cfg_.eval_seed, model_.server);
@@ -490,18 +474,18 @@ bool Trainer::iterate() {
     for (int k : kinds) ++st_.start_kinds[k];
     skills::LearntActionConfig a = cfg_.actions;
     a.turn_cost_factor = st_.turn_cost_factor;
+    CollectSpec spec;
+    spec.actions = a;
+    spec.epsilon = cfg_.epsilon;
+    spec.max_cycles = cfg_.max_train_cycles;
+    spec.teacher = cfg_.algorithm == "api" && st_.iteration == 0;
+    spec.seed = cfg_.seed;
+    spec.noisy = cfg_.noisy;
     auto runBatch = [&](std::size_t b0, std::size_t b1) {
-        std::vector<TrainingEpisode> eps(b1 - b0);
-        forEach(eps.size(), [&](std::size_t i) {
-            const auto idx = static_cast<std::uint64_t>(st_.episodes) + b0 + i;
-            ph::Rng rng(ph::Rng::seedFor(cfg_.seed ^ 0xE915ULL, idx));
-            const auto start = skills::simStateOf(starts[b0 + i], model_);
-            eps[i] = cfg_.algorithm == "api" && st_.iteration == 0
-                         ? runTeacherEpisode(model_, nf_, start, a, cfg_.epsilon, rng, cfg_.max_train_cycles)
-                         : runTrainingEpisode(model_, nf_, start, *v_, a, cfg_.epsilon, rng,
-                                              cfg_.max_train_cycles);
-        });
-        return eps;
+        std::vector<EpisodeJob> jobs(b1 - b0);
+        for (std::size_t i = 0; i < jobs.size(); ++i)
+            jobs[i] = {static_cast<std::uint64_t>(st_.episodes) + b0 + i, starts[b0 + i]};
+        return pool_->run(spec, *v_, jobs, [this] { return stopping(); });
     };
     CurvePoint p;
     double len_sum = 0.0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "learning/episode_pool.h"
 #include "learning/start_sampler.h"
 #include "learning/train_config.h"
 #include "learning/train_episode.h"
@@ -52,6 +53,9 @@ struct TrainRunOptions {
     /// returns true the iteration in progress is abandoned (no checkpoint written for it) and
     /// run() returns with interrupted() set. Empty: never. Used for Ctrl-C.
     std::function<bool()> stop_requested;
+    /// Runs the training episodes (not owned); empty: a ThreadEpisodePool of the config's
+    /// threads. The model does not depend on which pool runs them (learning/episode_pool.h).
+    EpisodePool* episode_pool = nullptr;
 };
 
 /// A checkpoint written to (or loaded from) the run directory.
@@ -110,6 +114,8 @@ private:
     physics::Model model_, nf_;
     std::unique_ptr<valuefn::ValueFunction> v_;
     std::unique_ptr<StartSampler> sampler_;
+    std::unique_ptr<EpisodePool> own_pool_;
+    EpisodePool* pool_ = nullptr;
     std::vector<Situation> heldout_;
     double heldout_mb_ = 0.0;  ///< MB's mean on the held-out set (the reference line)
     std::vector<BufferEntry> buffer_;
