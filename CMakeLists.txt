@@ -14,6 +14,7 @@ option(RC2D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RC2D_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RC2D_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(RC2D_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RC2D_WITH_MPI "Episode collection on MPI ranks (rc2d learn --mpi), if MPI is found" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -28,6 +29,19 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nanoflann REQUIRED)
+# Optional: OpenMPI (Debian libopenmpi-dev) for `rc2d learn --mpi`; without it rc2d builds and
+# `--mpi` says it is not available. Only the C API is used.
+set(RC2D_HAVE_MPI OFF)
+if(RC2D_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(RC2D_HAVE_MPI ON)
+    message(STATUS "MPI ${MPI_CXX_VERSION} found: rc2d learn --mpi enabled")
+  else()
+    message(STATUS "MPI not found (libopenmpi-dev): rc2d learn --mpi disabled")
+  endif()
+endif()
 
 include(cmake/Rc2dWarnings.cmake)
 include(cmake/Rc2dLayer.cmake)

@@ -15,6 +15,12 @@ TrainingModels trainingModels(bool noisy) {
     return m;
 }
 
+const TrainingModels& TrainingModelCache::get(bool noisy) {
+    auto& m = noisy ? noisy_ : plain_;
+    if (!m) m = trainingModels(noisy);
+    return *m;
+}
+
 TrainingEpisode runEpisodeJob(const TrainingModels& m, const CollectSpec& spec,
                               const valuefn::ValueFunction& v, const EpisodeJob& job) {
     ph::Rng rng(ph::Rng::seedFor(spec.seed ^ 0xE915ULL, job.index));
@@ -27,14 +33,10 @@ TrainingEpisode runEpisodeJob(const TrainingModels& m, const CollectSpec& spec,
 std::vector<TrainingEpisode> ThreadEpisodePool::run(const CollectSpec& spec, const valuefn::ValueFunction& v,
                                                     const std::vector<EpisodeJob>& jobs,
                                                     const std::function<bool()>& stop) {
-    if (!have_models_ || noisy_ != spec.noisy) {
-        models_ = trainingModels(spec.noisy);
-        noisy_ = spec.noisy;
-        have_models_ = true;
-    }
+    const TrainingModels& models = models_.get(spec.noisy);
     std::vector<TrainingEpisode> out(jobs.size());
     parallelFor(jobs.size(), threads_, [&](std::size_t i) {
-        if (!stop || !stop()) out[i] = runEpisodeJob(models_, spec, v, jobs[i]);
+        if (!stop || !stop()) out[i] = runEpisodeJob(models, spec, v, jobs[i]);
     });
     return out;
 }

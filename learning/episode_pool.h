@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "learning/episode.h"
@@ -17,6 +18,15 @@ struct TrainingModels {
     physics::Model world, plan;
 };
 TrainingModels trainingModels(bool noisy);
+
+/// trainingModels built once per kind, on first use (a pool serves many collections).
+class TrainingModelCache {
+public:
+    const TrainingModels& get(bool noisy);
+
+private:
+    std::optional<TrainingModels> plain_, noisy_;
+};
 
 /// What every episode of one collection shares (an iteration's or a TD(1) batch's policy).
 struct CollectSpec {
@@ -62,8 +72,7 @@ public:
 
 private:
     int threads_;
-    bool have_models_ = false, noisy_ = false;
-    TrainingModels models_;
+    TrainingModelCache models_;
 };
 
 }  // namespace rc2d::learn

@@ -7,3 +7,7 @@ if(TARGET rc2d)
   add_dependencies(test_cli rc2d)
   target_compile_definitions(test_cli PRIVATE RC2D_EXE="$<TARGET_FILE:rc2d>")
 endif()
+# With MPI, `rc2d learn --mpi` is run under the mpirun FindMPI found (cli_learn_mpi_test.cpp).
+if(TARGET test_cli AND RC2D_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(test_cli PRIVATE RC2D_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

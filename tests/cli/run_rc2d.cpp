@@ -32,7 +32,8 @@ bool hasRawBytes(const std::string& text) {
 Child::Child(const std::vector<std::string>& args, const RunOptions& opt) {
     int out[2], err[2];
     if (pipe(out) != 0 || pipe(err) != 0) throw std::runtime_error("pipe failed");
-    std::vector<std::string> argv_s{RC2D_EXE};
+    std::vector<std::string> argv_s = opt.launcher;
+    argv_s.push_back(RC2D_EXE);
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& a : argv_s) argv.push_back(a.data());
@@ -52,7 +53,7 @@ Child::Child(const std::vector<std::string>& args, const RunOptions& opt) {
         if (devnull >= 0) dup2(devnull, 0);
         ::signal(SIGINT, opt.ignore_sigint ? SIG_IGN : SIG_DFL);
         if (chdir(cwd.c_str()) != 0) _exit(126);
-        execv(argv[0], argv.data());
+        execvp(argv[0], argv.data());
         _exit(127);
     }
     close(out[1]);

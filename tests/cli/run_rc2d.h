@@ -27,6 +27,9 @@ struct RunOptions {
     std::chrono::milliseconds timeout{60000};  ///< SIGKILL after this (then exited is false)
     bool ignore_sigint = false;  ///< start it with SIGINT ignored, as a shell starts a background job
     std::filesystem::path cwd{};  ///< working directory (default: the source tree)
+    /// Started through this program and its arguments (say, mpirun -n 2), rc2d's path after
+    /// them; empty: rc2d itself.
+    std::vector<std::string> launcher{};
 };
 
 /// Runs rc2d with args and waits for it.

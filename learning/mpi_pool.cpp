@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: MIT
+#include "learning/mpi_pool.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "learning/episode_codec.h"
+#include "valuefn/value_file.h"
+
+namespace rc2d::learn {
+
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// Waits for a non-blocking operation, sleeping between tests: OpenMPI's blocking calls poll
+/// at full speed, which would take a core from the threads still computing on this machine.
+void waitGently(MPI_Request& req) {
+    int done = 0;
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    while (!done) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    }
+}
+
+int intCount(std::size_t n) {
+    if (n > static_cast<std::size_t>(INT_MAX))
+        throw std::runtime_error("MPI: a message of " + std::to_string(n) + " bytes is over the 2 GiB limit");
+    return static_cast<int>(n);
+}
+
+/// A collection as rank 0 sends it: size first (0 = no more collections), then the bytes.
+void broadcast(Bytes& bytes, int rank) {
+    std::uint64_t n = bytes.size();
+    MPI_Request req;
+    MPI_Ibcast(&n, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &req);
+    waitGently(req);
+    if (rank != 0) bytes.resize(n);
+    if (n == 0) return;
+    MPI_Ibcast(bytes.data(), intCount(n), MPI_BYTE, 0, MPI_COMM_WORLD, &req);
+    waitGently(req);
+}
+
+/// Every rank's reply, concatenated in rank order on rank 0 (with each one's size).
+std::vector<Bytes> gather(const Bytes& mine, const MpiSession& s) {
+    std::uint64_t n = mine.size();
+    std::vector<std::uint64_t> sizes(static_cast<std::size_t>(s.size()));
+    MPI_Request req;
+    MPI_Igather(&n, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &req);
+    waitGently(req);
+    std::vector<int> counts, displs;
+    Bytes all;
+    if (s.rank() == 0) {
+        std::size_t total = 0;
+        for (auto z : sizes) {
+            counts.push_back(intCount(z));
+            displs.push_back(intCount(total));
+            total += z;
+        }
+        intCount(total);
+        all.resize(total);
+    }
+    MPI_Igatherv(mine.data(), intCount(mine.size()), MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
+                 0, MPI_COMM_WORLD, &req);
+    waitGently(req);
+    std::vector<Bytes> out;
+    if (s.rank() == 0)
+        for (std::size_t r = 0; r < sizes.size(); ++r)
+            out.emplace_back(all.begin() + displs[r], all.begin() + displs[r] + counts[r]);
+    return out;
+}
+
+// GCC 12 warns falsely (-Wstringop-overflow, "region of size 0") on the first put below.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#endif
+Bytes encodeCollection(const CollectSpec& spec, const valuefn::ValueFunction& v,
+                       const std::vector<EpisodeJob>& jobs, int threads) {
+    const Bytes value = valuefn::encodeValue(v, "");
+    valuefn::ByteWriter w;
+    w.bytes().reserve(256 + value.size() + jobs.size() * 128);
+    w.put<std::int32_t>(threads);
+    putActionConfig(w, spec.actions);
+    w.put<double>(spec.epsilon);
+    w.put<std::int32_t>(spec.max_cycles);
+    w.put<std::uint8_t>(spec.teacher);
+    w.put<std::uint64_t>(spec.seed);
+    w.put<std::uint8_t>(spec.noisy);
+    w.put<std::uint64_t>(value.size());
+    auto& b = w.bytes();
+    const std::size_t at = b.size();
+    b.resize(at + value.size());
+    std::memcpy(b.data() + at, value.data(), value.size());  // (insert: a false GCC 12 warning)
+    w.put<std::uint64_t>(jobs.size());
+    for (const auto& j : jobs) {
+        w.put<std::uint64_t>(j.index);
+        putSituation(w, j.start);
+    }
+    return std::move(w.bytes());
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+struct Collection {
+    int threads = 1;
+    CollectSpec spec;
+    std::unique_ptr<valuefn::ValueFunction> value;
+    std::vector<EpisodeJob> jobs;
+};
+
+Collection decodeCollection(const Bytes& bytes) {
+    valuefn::ByteReader r(bytes.data(), bytes.size());
+    Collection c;
+    c.threads = r.get<std::int32_t>();
+    c.spec.actions = getActionConfig(r);
+    c.spec.epsilon = r.get<double>();
+    c.spec.max_cycles = r.get<std::int32_t>();
+    c.spec.teacher = r.get<std::uint8_t>() != 0;
+    c.spec.seed = r.get<std::uint64_t>();
+    c.spec.noisy = r.get<std::uint8_t>() != 0;
+    const auto vsize = r.get<std::uint64_t>();
+    const auto vpos = r.position();
+    r.take(vsize);
+    if (r.failed()) throw std::runtime_error("MPI: a collection cut short before its value function");
+    auto value = valuefn::decodeValue(Bytes(bytes.begin() + static_cast<std::ptrdiff_t>(vpos),
+                                            bytes.begin() + static_cast<std::ptrdiff_t>(vpos + vsize)));
+    if (!value) throw std::runtime_error("MPI: the value function sent by rank 0: " + value.message());
+    c.value = std::move(value.value().value);
+    const auto n = r.get<std::uint64_t>();
+    for (std::uint64_t i = 0; i < n && !r.failed(); ++i) {
+        EpisodeJob j;
+        j.index = r.get<std::uint64_t>();
+        j.start = getSituation(r);
+        c.jobs.push_back(j);
+    }
+    if (r.failed() || !r.atEnd()) throw std::runtime_error("MPI: a collection cut short or with extra bytes");
+    return c;
+}
+
+/// This rank's share of `jobs` (positions rank, rank + size, ...) run on `threads` threads:
+/// the reply, a status byte, then the error message or the episodes in position order.
+Bytes runShare(const MpiSession& s, const TrainingModels& models, const CollectSpec& spec,
+               const valuefn::ValueFunction& v, const std::vector<EpisodeJob>& jobs, int threads,
+               const std::function<bool()>& stop) {
+    valuefn::ByteWriter w;
+    try {
+        const auto step = static_cast<std::size_t>(s.size());
+        const auto first = static_cast<std::size_t>(s.rank());
+        const std::size_t mine = jobs.size() > first ? (jobs.size() - first + step - 1) / step : 0;
+        std::vector<TrainingEpisode> eps(mine);
+        parallelFor(mine, threads, [&](std::size_t k) {
+            if (!stop || !stop()) eps[k] = runEpisodeJob(models, spec, v, jobs[first + k * step]);
+        });
+        w.put<std::uint8_t>(1);
+        for (const auto& e : eps) putEpisode(w, e);
+    } catch (const std::exception& e) {
+        w.bytes().clear();
+        w.put<std::uint8_t>(0);
+        w.putString("rank " + std::to_string(s.rank()) + ": " + e.what());
+    }
+    return std::move(w.bytes());
+}
+
+}  // namespace
+
+MpiSession::MpiSession() {
+    int provided = 0;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        throw std::runtime_error("MPI_Init_thread failed");
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+MpiEpisodePool::MpiEpisodePool(const MpiSession& session) : session_(session) {}
+
+MpiEpisodePool::~MpiEpisodePool() {
+    Bytes none;
+    broadcast(none, 0);
+}
+
+std::vector<TrainingEpisode> MpiEpisodePool::run(const CollectSpec& spec, const valuefn::ValueFunction& v,
+                                                 const std::vector<EpisodeJob>& jobs,
+                                                 const std::function<bool()>& stop) {
+    Bytes msg = encodeCollection(spec, v, jobs, threads_);
+    if (msg.empty()) throw std::logic_error("an empty collection message would read as the end");
+    broadcast(msg, 0);
+    const auto replies = gather(runShare(session_, models_.get(spec.noisy), spec, v, jobs, threads_, stop), session_);
+    std::vector<TrainingEpisode> out(jobs.size());
+    const auto step = static_cast<std::size_t>(session_.size());
+    for (std::size_t r = 0; r < replies.size(); ++r) {
+        valuefn::ByteReader rd(replies[r].data(), replies[r].size());
+        if (rd.get<std::uint8_t>() != 1) {
+            const std::string why = rd.getString();
+            throw std::runtime_error(rd.failed() ? "MPI: rank " + std::to_string(r) + " sent a garbled reply" : why);
+        }
+        for (std::size_t i = r; i < jobs.size(); i += step) out[i] = getEpisode(rd);
+        if (rd.failed() || !rd.atEnd())
+            throw std::runtime_error("MPI: rank " + std::to_string(r) + " sent a reply cut short or too long");
+    }
+    return out;
+}
+
+void serveEpisodeJobs(const MpiSession& session) {
+    TrainingModelCache models;
+    for (;;) {
+        Bytes msg;
+        broadcast(msg, session.rank());
+        if (msg.empty()) return;
+        Bytes reply;
+        try {
+            const Collection c = decodeCollection(msg);
+            reply = runShare(session, models.get(c.spec.noisy), c.spec, *c.value, c.jobs, c.threads, {});
+        } catch (const std::exception& e) {
+            valuefn::ByteWriter w;
+            w.put<std::uint8_t>(0);
+            w.putString("rank " + std::to_string(session.rank()) + ": " + e.what());
+            reply = std::move(w.bytes());
+        }
+        gather(reply, session);
+    }
+}
+
+}  // namespace rc2d::learn
