@@ -5,8 +5,10 @@
 // mpirun). Rank 0 owns the trainer and writes every file; for each collection it sends the
 // spec, the current value function (the value-file format, valuefn/value_file.h) and the job
 // list to every rank; rank r runs jobs r, r + size, r + 2 size, ... on its threads and sends
-// the episodes back (learning/episode_codec.h); rank 0 puts them in job order. A result depends
-// only on its job, so the model is the one a single process makes (learning/episode_pool.h).
+// the episodes back (learning/episode_codec.h) to every rank; rank 0 puts them in job order. A
+// result depends only on its job, so the model is the one a single process makes
+// (learning/episode_pool.h). TD(1) changes V between small batches: there the other ranks
+// apply the same td1Update to the episodes they received instead of receiving V again.
 
 #include "learning/episode_pool.h"
 
@@ -31,7 +33,10 @@ private:
 /// (serveEpisodeJobs returns there), so every way out of rank 0, errors included, ends them.
 class MpiEpisodePool : public EpisodePool {
 public:
-    explicit MpiEpisodePool(const MpiSession& session);
+    /// check_every: on TD(1) follow-ups (CollectSpec::td1_followup) every check_every-th still
+    /// sends the value file, which each rank compares with its own copy (a difference ends the
+    /// run with an error instead of training on a drifted copy).
+    explicit MpiEpisodePool(const MpiSession& session, int check_every = 32);
     ~MpiEpisodePool() override;
     MpiEpisodePool(const MpiEpisodePool&) = delete;
     MpiEpisodePool& operator=(const MpiEpisodePool&) = delete;
@@ -45,7 +50,10 @@ public:
 
 private:
     const MpiSession& session_;
+    int check_every_;
     int threads_ = 1;
+    bool ranks_have_last_ = false;  ///< every rank holds the previous collection's episodes
+    long long followups_ = 0;
     TrainingModelCache models_;
 };
 

@@ -492,10 +492,13 @@ bool Trainer::iterate() {
     if (cfg_.algorithm == "td1") {
         const std::size_t batch = static_cast<std::size_t>(std::max(1, cfg_.td_batch));
         for (std::size_t b0 = 0; b0 < starts.size(); b0 += batch) {
+            spec.td1_followup = td1_followup_;
+            spec.td_rate = cfg_.td_rate;
             const auto eps = runBatch(b0, std::min(starts.size(), b0 + batch));
             if (stopping()) return false;
             for (const auto& e : eps) len_sum += e.cycles;
             updateTd1(eps);
+            td1_followup_ = !stopping();  // V is the last batch's V after td1Update of its episodes
         }
     } else {
         const auto eps = runBatch(0, starts.size());

@@ -116,6 +116,7 @@ private:
     std::unique_ptr<StartSampler> sampler_;
     std::unique_ptr<EpisodePool> own_pool_;
     EpisodePool* pool_ = nullptr;
+    bool td1_followup_ = false;  ///< CollectSpec::td1_followup holds for the next collection
     std::vector<Situation> heldout_;
     double heldout_mb_ = 0.0;  ///< MB's mean on the held-out set (the reference line)
     std::vector<BufferEntry> buffer_;

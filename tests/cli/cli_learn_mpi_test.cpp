@@ -18,7 +18,9 @@ namespace {
 using namespace std::chrono_literals;
 
 // grid5k_td1.toml and mlp_classic.toml with small counts; api_kinematic5_contenders.toml cut
-// to two iterations (iteration 0 follows MB, iteration 1 the greedy policy over V).
+// to two iterations (iteration 0 follows MB, iteration 1 the greedy policy over V). TD(1) in
+// batches of 8: 50 collections, the other rank's copy of V advanced by its own td1Update and
+// checked against rank 0's value file at the 32nd follow-up (learning/mpi_pool.h).
 const char* kTd1 = R"(name = "mpi-td1"
 seed = 1
 threads = 2
@@ -29,7 +31,7 @@ grid_mode = "cell"
 [algorithm]
 kind = "td1"
 td_rate = 0.2
-td_batch = 16
+td_batch = 8
 epsilon = 0.05
 [schedule]
 episodes = 400
