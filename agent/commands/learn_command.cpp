@@ -168,9 +168,11 @@ int runLearn(const LearnOptions& o) {
         return train(o, &pool, mpi.size(), [&](int t) { pool.setThreadsPerRank(t); });
     }
 #else
-    if (o.mpi)
+    if (o.mpi) {
+        if (launcherEnvironment().rank != 0) return rc2d::agent::kExitUsage;  // said once, by rank 0
         return fail("learn", "--mpi: this rc2d was built without MPI (install libopenmpi-dev, configure again with "
                              "RC2D_WITH_MPI=ON)");
+    }
 #endif
     return train(o, nullptr, 1, {});
 }
