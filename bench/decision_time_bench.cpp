@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
     const int seeds = argc > 5 ? std::atoi(argv[5]) : 1;
     const auto path = std::filesystem::path(RC2D_SOURCE_DIR) / "config/benchmark/intercept_1000.jsonl";
     const auto sits = learn::readSituations(path.string());
-    if (!sits.ok()) {
-        std::fprintf(stderr, "bench_decision_time: %s\n", sits.error.c_str());
+    if (!sits) {
+        std::fprintf(stderr, "bench_decision_time: %s\n", sits.error().describe().c_str());
         return 2;
     }
     const ph::Model env = learn::environmentModel(settings);
@@ -68,10 +68,10 @@ int main(int argc, char** argv) {
     auto policy = skills::makeInterceptPolicy(skills::parsePolicySpec(spec));
     std::vector<double> cpu, wall;
     long cycles = 0;
-    const int n = std::min<int>(limit, static_cast<int>(sits.situations.size()));
+    const int n = std::min<int>(limit, static_cast<int>(sits->situations.size()));
     for (int seed = 0; seed < seeds; ++seed) {
         for (int i = 0; i < n; ++i) {
-            const auto& s = sits.situations[static_cast<std::size_t>(i)];
+            const auto& s = sits->situations[static_cast<std::size_t>(i)];
             ph::Rng rng(ph::Rng::seedFor(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(s.id)));
             skills::InterceptEnv episode(env, rng);
             episode.reset(s);

@@ -22,7 +22,7 @@ const std::vector<learn::Situation>& situations() {
         // The repository root from the build (ccache's base_dir makes __FILE__ relative).
         const auto root = std::filesystem::path(RC2D_SOURCE_DIR);
         auto s = learn::readSituations((root / "config/benchmark/intercept_1000.jsonl").string());
-        return s.ok() ? s.situations
+        return s ? s->situations
                       : learn::generateSituations(1000, 1, rc2d::params::ServerParams::v19Defaults());
     }();
     return set;

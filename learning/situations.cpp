@@ -84,25 +84,23 @@ std::string situationToJson(const Situation& s) {
     return j.dump();
 }
 
-SituationParse situationFromJson(std::string_view line) {
-    SituationParse r;
+Result<SituationLine> situationFromJson(std::string_view line) {
     const auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded() || !j.is_object()) {
-        r.error = "not a JSON object";
-        return r;
-    }
+    if (j.is_discarded() || !j.is_object()) return Result<SituationLine>::error("not a JSON object");
+    std::string error;  // the first problem found
     auto num = [&](const char* key, double& out, bool required) {
         const auto it = j.find(key);
         if (it == j.end()) {
-            if (required && r.error.empty()) r.error = std::string("missing key '") + key + "'";
+            if (required && error.empty()) error = std::string("missing key '") + key + "'";
             return;
         }
         if (!it->is_number()) {
-            if (r.error.empty()) r.error = std::string("key '") + key + "' is not a number";
+            if (error.empty()) error = std::string("key '") + key + "' is not a number";
             return;
         }
         out = it->get<double>();
     };
+    SituationLine r;
     Situation& s = r.situation;
     double id = 0, type = 0;
     num("id", id, true);
@@ -120,61 +118,49 @@ SituationParse situationFromJson(std::string_view line) {
     num("stamina", s.stamina, false);
     num("effort", s.effort, false);
     num("recovery", s.recovery, false);
-    if (!r.ok()) return r;
+    if (!error.empty()) return Result<SituationLine>::error(error);
     // Integers where the benchmark defines integers; a player type outside the server's 18
     // would index past the model's types.
-    if (id != std::floor(id) || std::abs(id) > 9.0e15) r.error = "key 'id' is not an integer";
-    else if (const int types = params::PlayerParams{}.player_types;
-             type != std::floor(type) || type < 0 || type >= types)
-        r.error = "key 'player_type' must be an integer in 0.." + std::to_string(types - 1);
+    if (id != std::floor(id) || std::abs(id) > 9.0e15)
+        return Result<SituationLine>::error("key 'id' is not an integer");
+    if (const int types = params::PlayerParams{}.player_types;
+        type != std::floor(type) || type < 0 || type >= types)
+        return Result<SituationLine>::error("key 'player_type' must be an integer in 0.." +
+                                            std::to_string(types - 1));
     s.id = static_cast<std::int64_t>(id);
     s.player_type = static_cast<int>(type);
     return r;
 }
 
-SituationSet readSituations(const std::string& path) {
-    SituationSet set;
+Result<SituationSet> readSituations(const std::string& path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        set.error = path + ": is a directory, not a situations file (JSON Lines)";
-        return set;
-    }
+    if (std::filesystem::is_directory(path, ec))
+        return Error("is a directory, not a situations file (JSON Lines)").inFile(path);
     std::ifstream in(path);
-    if (!in) {
-        set.error = path + ": cannot open";
-        return set;
-    }
+    if (!in) return Error("cannot open").inFile(path);
+    SituationSet set;
     std::string line;
-    int n = 0;
+    std::size_t n = 0;
     while (std::getline(in, line)) {
         ++n;
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        SituationParse p = situationFromJson(line);
-        if (!p.ok()) {
-            set.error = path + ":" + std::to_string(n) + ": " + p.error;
-            set.situations.clear();
-            set.has_player_type.clear();
-            return set;
-        }
-        set.situations.push_back(p.situation);
-        set.has_player_type.push_back(p.has_player_type);
+        auto p = situationFromJson(line);
+        if (!p) return Error::atLine(n, p.message()).inFile(path);
+        set.situations.push_back(p->situation);
+        set.has_player_type.push_back(p->has_player_type);
     }
-    if (in.bad()) {
-        set.error = path + ":" + std::to_string(n + 1) + ": read error";
-        set.situations.clear();
-        set.has_player_type.clear();
-    } else if (set.situations.empty()) {
-        set.error = path + ": no situations (the file is empty)";
-    }
+    if (in.bad()) return Error::atLine(n + 1, "read error").inFile(path);
+    if (set.situations.empty()) return Error("no situations (the file is empty)").inFile(path);
     return set;
 }
 
-std::string writeSituations(const std::string& path, const std::vector<Situation>& situations) {
+Status writeSituations(const std::string& path, const std::vector<Situation>& situations) {
     std::ofstream out(path);
-    if (!out) return path + ": cannot open for writing";
+    if (!out) return Error("cannot open for writing").inFile(path);
     for (const auto& s : situations) out << situationToJson(s) << '\n';
     out.flush();
-    return out ? std::string() : path + ": write failed";
+    if (!out) return Error("write failed").inFile(path);
+    return {};
 }
 
 }  // namespace rc2d::learn

@@ -10,6 +10,7 @@
 #include "sim/params/server_params.h"
 #include "sim/physics/model.h"
 #include "sim/physics/state.h"
+#include "sim/result/result.h"
 
 namespace rc2d::learn {
 
@@ -39,29 +40,25 @@ void putSituationState(Json& j, const State& s) {
     j["player_body_dir"] = s.player_body_dir;
 }
 
-/// A situation, or an error message naming the problem.
-struct SituationParse {
+/// One parsed JSON Lines record: the situation and whether its line named a "player_type".
+struct SituationLine {
     Situation situation;
     bool has_player_type = false;  ///< the line named a "player_type"
-    std::string error;             ///< empty on success
-    bool ok() const { return error.empty(); }
 };
 /// Parses one JSON Lines record; the required keys must be numbers (id and player_type
-/// integers, player_type one of the 18 server types).
-SituationParse situationFromJson(std::string_view line);
+/// integers, player_type one of the 18 server types). The error names the key.
+Result<SituationLine> situationFromJson(std::string_view line);
 
-/// A set read from a file, or an error naming the file and line.
+/// A set read from a file.
 struct SituationSet {
     std::vector<Situation> situations;
     std::vector<bool> has_player_type;  ///< per situation: its line named a "player_type"
-    std::string error;  ///< empty on success
-    bool ok() const { return error.empty(); }
 };
 /// Reads a JSON Lines situation file (blank lines skipped); a directory, a file without any
-/// situation or a bad line is an error.
-SituationSet readSituations(const std::string& path);
-/// Writes a JSON Lines situation file; returns an error message, empty on success.
-std::string writeSituations(const std::string& path, const std::vector<Situation>& situations);
+/// situation or a bad line is an error naming the file (and the 1-based line).
+Result<SituationSet> readSituations(const std::string& path);
+/// Writes a JSON Lines situation file; the error names the file.
+Status writeSituations(const std::string& path, const std::vector<Situation>& situations);
 
 // The physical start state of a situation: the intercept environment's conversion.
 using skills::ballStateOf;

@@ -7,14 +7,15 @@
 
 namespace rc2d::rig {
 
-BenchSituationSet readBenchSituations(const std::string& path) {
+Result<std::vector<BenchSituation>> readBenchSituations(const std::string& path) {
     // learning's reader and its errors; only the per-line player_type flag is the rig's own.
-    learn::SituationSet read = learn::readSituations(path);
-    BenchSituationSet set;
-    set.error = std::move(read.error);
-    for (std::size_t i = 0; i < read.situations.size(); ++i)
-        set.situations.push_back({read.situations[i], read.has_player_type[i]});
-    return set;
+    auto read = learn::readSituations(path);
+    if (!read) return read.error();
+    std::vector<BenchSituation> out;
+    out.reserve(read->situations.size());
+    for (std::size_t i = 0; i < read->situations.size(); ++i)
+        out.push_back({read->situations[i], read->has_player_type[i]});
+    return out;
 }
 
 }  // namespace rc2d::rig

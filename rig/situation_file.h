@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "learning/episode.h"
+#include "sim/result/result.h"
 
 namespace rc2d::rig {
 
@@ -16,14 +17,9 @@ struct BenchSituation {
     bool has_player_type = false;  ///< the line had a "player_type" key
 };
 
-struct BenchSituationSet {
-    std::vector<BenchSituation> situations;
-    std::string error;  ///< empty on success; names the file (and line)
-    bool ok() const { return error.empty(); }
-};
-
 /// Reads a JSON Lines situation file with learn::readSituations (blank lines skipped). An
-/// unreadable file, a bad line or a file without any situation is an error.
-BenchSituationSet readBenchSituations(const std::string& path);
+/// unreadable file, a bad line or a file without any situation is an error naming the file
+/// (and line).
+Result<std::vector<BenchSituation>> readBenchSituations(const std::string& path);
 
 }  // namespace rc2d::rig

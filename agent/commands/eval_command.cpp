@@ -61,9 +61,9 @@ std::string modelNote(const std::string& path) {
 }
 
 int runEval(const EvalArgs& a) {
-    const learn::SituationSet set = learn::readSituations(a.situations);
-    if (!set.ok()) return fail("eval", set.error);
-    std::vector<learn::Situation> situations = set.situations;
+    auto set = learn::readSituations(a.situations);
+    if (!set) return fail("eval", set.error().describe());
+    std::vector<learn::Situation> situations = std::move(set->situations);
     if (a.limit > 0 && static_cast<std::size_t>(a.limit) < situations.size())
         situations.resize(static_cast<std::size_t>(a.limit));
 

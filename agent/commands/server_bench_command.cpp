@@ -15,6 +15,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "rig/bench_session.h"
 #include "rig/server_config.h"
@@ -65,13 +66,11 @@ int runBench(BenchArgs& a) {
     log->set_pattern("[server-bench] %^%l%$: %v");
     log->set_level(a.quiet ? spdlog::level::warn : spdlog::level::info);
 
-    auto set = rc2d::rig::readBenchSituations(a.situations);
-    if (!set.ok()) {
-        std::cerr << "rc2d server-bench: " << set.error << "\n";
-        return 2;
-    }
-    if (a.limit > 0 && static_cast<std::size_t>(a.limit) < set.situations.size())
-        set.situations.resize(static_cast<std::size_t>(a.limit));
+    auto read = rc2d::rig::readBenchSituations(a.situations);
+    if (!read) return rc2d::agent::fail("server-bench", read.error().describe());
+    std::vector<rc2d::rig::BenchSituation> situations = std::move(*read);
+    if (a.limit > 0 && static_cast<std::size_t>(a.limit) < situations.size())
+        situations.resize(static_cast<std::size_t>(a.limit));
     a.opt.situations_name = a.situations;
 
     if (!a.connect.empty()) {
@@ -126,7 +125,7 @@ int runBench(BenchArgs& a) {
         }
     };
 
-    const auto outcome = rc2d::rig::runServerBench(a.opt, set.situations, sinks);
+    const auto outcome = rc2d::rig::runServerBench(a.opt, situations, sinks);
     if (!a.summary.empty()) {
         std::ofstream sf(a.summary);
         sf << outcome.summary.dump(1) << "\n";
@@ -137,7 +136,7 @@ int runBench(BenchArgs& a) {
     if (!outcome.results.empty()) std::cerr << "[server-bench] " << rc2d::rig::summaryLine(s) << "\n";
     if (outcome.exit_code >= 128) {
         std::cerr << "rc2d server-bench: interrupted after " << outcome.results.size() << " of "
-                  << set.situations.size() << " situations; every started process stopped\n";
+                  << situations.size() << " situations; every started process stopped\n";
     } else if (!outcome.error.empty()) {
         std::cerr << "rc2d server-bench: " << outcome.error << "\n";
     }

@@ -27,8 +27,8 @@ std::function<int()> setupSituations(CLI::App& app) {
     return [args] {
         const auto sp = rc2d::params::ServerParams::v19Defaults();
         const auto set = rc2d::learn::generateSituations(args->count, args->seed, sp);
-        const std::string err = rc2d::learn::writeSituations(args->out, set);
-        if (!err.empty()) return rc2d::agent::fail("situations", err, 1);
+        const auto written = rc2d::learn::writeSituations(args->out, set);
+        if (!written) return rc2d::agent::fail("situations", written.error().describe(), 1);
         std::cout << "wrote " << set.size() << " situations (seed " << args->seed << ") to "
                   << args->out << '\n';
         return 0;

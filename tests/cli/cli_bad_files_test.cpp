@@ -20,6 +20,8 @@ TEST_F(CliTest, NoSubcommandCrashesOrSucceedsOnBadFiles) {
         SCOPED_TRACE(kind);
         const std::vector<std::pair<std::string, std::vector<std::string>>> runs{
             {"eval", {"eval", "--situations", path}},
+            // The situation file is read before any server is looked for or started.
+            {"server-bench", {"server-bench", "--situations", path}},
             {"learn", {"learn", "--config", path, "--out", (dir_ / "out").string()}},
             {"replay", {"replay", path}},
             {"replay", {"replay", replayData("v6_short.rcg"), "--rcl", path}},

@@ -9,9 +9,10 @@ namespace rc2d::learn {
 namespace {
 
 TEST(OracleBoundCanonical, NeverSlowerOnTheCanonicalSet) {
-    const SituationSet set =
+    const auto read =
         readSituations(std::string(RC2D_SOURCE_DIR) + "/config/benchmark/intercept_1000.jsonl");
-    ASSERT_TRUE(set.ok()) << set.error;
+    ASSERT_TRUE(read.ok()) << read.error().describe();
+    const SituationSet& set = *read;
     for (auto action_set : {skills::ActionSet::Classic, skills::ActionSet::Modern}) {
         EvalSettings settings;
         settings.action_set = action_set;

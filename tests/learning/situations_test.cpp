@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,9 +75,11 @@ TEST(Situations, JsonLinesRoundTripIsExact) {
     set[3].player_type = 4;
     set[3].stamina = 3000.5;
     const std::string path = ::testing::TempDir() + "/rc2d_situations_rt.jsonl";
-    ASSERT_EQ(writeSituations(path, set), "");
-    const SituationSet back = readSituations(path);
-    ASSERT_TRUE(back.ok()) << back.error;
+    const Status written = writeSituations(path, set);
+    ASSERT_TRUE(written.ok()) << written.error().describe();
+    const auto read = readSituations(path);
+    ASSERT_TRUE(read.ok()) << read.error().describe();
+    const SituationSet& back = *read;
     ASSERT_EQ(back.situations.size(), set.size());
     ASSERT_EQ(back.has_player_type.size(), set.size());
     for (std::size_t i = 0; i < set.size(); ++i) {
@@ -107,33 +110,42 @@ TEST(Situations, ParsesTheDocumentedExampleAndDefaults) {
     const auto p = situationFromJson(
         R"({"id":0,"ball_x":-9.491178,"ball_y":-2.780477,"ball_vx":1.312769,"ball_vy":0.446387,)"
         R"("player_x":0.0,"player_y":0.0,"player_vx":0.128881,"player_vy":0.100484,"player_body_dir":0.60354})");
-    ASSERT_TRUE(p.ok()) << p.error;
-    EXPECT_EQ(p.situation.ball_x, -9.491178);
-    EXPECT_EQ(p.situation.player_body_dir, 0.60354);
-    EXPECT_EQ(p.situation.player_type, 0);
-    EXPECT_EQ(p.situation.stamina, 8000.0);
+    ASSERT_TRUE(p.ok()) << p.message();
+    EXPECT_EQ(p->situation.ball_x, -9.491178);
+    EXPECT_EQ(p->situation.player_body_dir, 0.60354);
+    EXPECT_EQ(p->situation.player_type, 0);
+    EXPECT_EQ(p->situation.stamina, 8000.0);
+    EXPECT_FALSE(p->has_player_type);
 }
 
 TEST(Situations, ErrorsNameTheProblemAndLine) {
-    EXPECT_NE(situationFromJson("{\"id\":1}").error.find("ball_x"), std::string::npos);
-    EXPECT_NE(situationFromJson("not json").error, "");
+    EXPECT_EQ(situationFromJson("{\"id\":1}").message(), "missing key 'ball_x'");
+    EXPECT_EQ(situationFromJson("not json").message(), "not a JSON object");
     const std::string path = ::testing::TempDir() + "/rc2d_situations_bad.jsonl";
     {
         std::ofstream out(path);
         out << situationToJson(Situation{}) << "\n\n{\"id\":2,\"ball_x\":\"a\"}\n";
     }
-    const SituationSet set = readSituations(path);
-    EXPECT_FALSE(set.ok());
-    EXPECT_NE(set.error.find(":3:"), std::string::npos) << set.error;
-    EXPECT_NE(set.error.find("ball_x"), std::string::npos) << set.error;
+    const auto set = readSituations(path);
+    ASSERT_FALSE(set.ok());
+    // The third line (the blank second one counted), the file, the key.
+    EXPECT_EQ(set.error().line, std::optional<std::size_t>(3));
+    EXPECT_EQ(set.error().file, path);
+    EXPECT_EQ(set.error().describe(), path + ":3: key 'ball_x' is not a number");
     std::remove(path.c_str());
-    EXPECT_FALSE(readSituations("/nonexistent/x.jsonl").ok());
+    const auto missing = readSituations("/nonexistent/x.jsonl");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error().describe(), "/nonexistent/x.jsonl: cannot open");
+    EXPECT_FALSE(writeSituations("/nonexistent/dir/x.jsonl", {}).ok());
+    EXPECT_EQ(writeSituations("/nonexistent/dir/x.jsonl", {}).error().describe(),
+              "/nonexistent/dir/x.jsonl: cannot open for writing");
 }
 
 TEST(Situations, CommittedCanonicalSetIsSeedOneOfTheGenerator) {
-    const SituationSet set =
+    const auto read =
         readSituations(std::string(RC2D_SOURCE_DIR) + "/config/benchmark/intercept_1000.jsonl");
-    ASSERT_TRUE(set.ok()) << set.error;
+    ASSERT_TRUE(read.ok()) << read.error().describe();
+    const SituationSet& set = *read;
     ASSERT_EQ(set.situations.size(), 1000u);
     const auto gen = generateSituations(1000, 1, kSp);
     for (std::size_t i = 0; i < gen.size(); ++i)

@@ -18,10 +18,10 @@ std::string write(const std::string& name, const std::string& text) {
 
 TEST(SituationFile, ReadsTheCanonicalSet) {
     const auto set = readBenchSituations(RC2D_SOURCE_DIR "/config/benchmark/intercept_1000.jsonl");
-    ASSERT_TRUE(set.ok()) << set.error;
-    ASSERT_EQ(set.situations.size(), 1000u);
-    EXPECT_EQ(set.situations[0].situation.id, 0);
-    EXPECT_FALSE(set.situations[0].has_player_type);
+    ASSERT_TRUE(set.ok()) << set.error().describe();
+    ASSERT_EQ(set->size(), 1000u);
+    EXPECT_EQ((*set)[0].situation.id, 0);
+    EXPECT_FALSE((*set)[0].has_player_type);
 }
 
 TEST(SituationFile, NotesAnExplicitPlayerType) {
@@ -30,22 +30,24 @@ TEST(SituationFile, NotesAnExplicitPlayerType) {
                          "\"player_x\":0,\"player_y\":0,\"player_vx\":0,\"player_vy\":0,"
                          "\"player_body_dir\":0,\"player_type\":3}\n\n");
     const auto set = readBenchSituations(p);
-    ASSERT_TRUE(set.ok()) << set.error;
-    ASSERT_EQ(set.situations.size(), 1u);
-    EXPECT_TRUE(set.situations[0].has_player_type);
-    EXPECT_EQ(set.situations[0].situation.player_type, 3);
+    ASSERT_TRUE(set.ok()) << set.error().describe();
+    ASSERT_EQ(set->size(), 1u);
+    EXPECT_TRUE((*set)[0].has_player_type);
+    EXPECT_EQ((*set)[0].situation.id, 4);
+    EXPECT_EQ((*set)[0].situation.player_type, 3);
     std::filesystem::remove(p);
 }
 
 TEST(SituationFile, EmptyMissingAndBadFilesAreErrors) {
     const auto empty = write("empty.jsonl", "\n  \n");
     EXPECT_FALSE(readBenchSituations(empty).ok());
-    EXPECT_NE(readBenchSituations(empty).error.find("no situations"), std::string::npos);
+    EXPECT_NE(readBenchSituations(empty).message().find("no situations"), std::string::npos);
     EXPECT_FALSE(readBenchSituations("/nonexistent/rc2d/s.jsonl").ok());
     const auto bad = write("bad.jsonl", "{\"id\":1,\"ball_x\":1}\n");
     const auto r = readBenchSituations(bad);
     EXPECT_FALSE(r.ok());
-    EXPECT_NE(r.error.find(":1:"), std::string::npos) << r.error;
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().describe(), bad + ":1: missing key 'ball_y'");
     std::filesystem::remove(empty);
     std::filesystem::remove(bad);
 }
