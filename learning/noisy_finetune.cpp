@@ -27,11 +27,7 @@ double meanNoisyMbCycles(const ph::Model& model, const ph::Model& noise_free, co
         skills::InterceptEnv env(model, rng);
         env.reset(s);
         mb.reset();
-        while (!env.done()) {
-            ctx.self = env.state().self;
-            ctx.ball = env.state().ball;
-            env.step(mb.decide(ctx).command);
-        }
+        skills::playEpisode(env, mb, ctx);
         sum += env.cycles();
     }
     return sum / std::max(1, n);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "learning/train_episode.h"
+#include "skills/intercept/intercept_env.h"
 #include "skills/intercept/mb_policy.h"
 #include "sim/pitch/dimensions.h"
 
@@ -53,11 +54,7 @@ double difficultyA(const ph::Model& noise_free, const Situation& sit) {
     ph::Rng rng(0);
     skills::InterceptEnv env(noise_free, rng);
     env.reset(sit);
-    while (!env.done()) {
-        ctx.self = env.state().self;
-        ctx.ball = env.state().ball;
-        env.step(mb.decide(ctx).command);
-    }
+    skills::playEpisode(env, mb, ctx);
     // An interception only at the limit itself counts as none (A = 0), as it always has.
     if (!env.success() || env.cycles() == skills::kInterceptHorizon) return 0.0;
     const skills::SimState& s = env.state();

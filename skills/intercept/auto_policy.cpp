@@ -47,7 +47,7 @@ bool AutoPolicy::inLearntDomain(const InterceptContext& ctx) const {
            std::abs(s.ball_vx) <= cfg_.max_ball_speed && std::abs(s.ball_vy) <= cfg_.max_ball_speed;
 }
 
-int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
+std::optional<int> AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
     const physics::Model& nf = nf_.of(*ctx.model);
     p.reset();
     InterceptContext c = ctx;
@@ -61,8 +61,8 @@ int AutoPolicy::rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx) {
     return rollout(nf, simStateOf(ctx), cfg_.horizon, rule, rng);
 }
 
-int AutoPolicy::memoCycles(InterceptPolicy& p, RolloutMemo& memo, const InterceptContext& ctx,
-                           int beat) {
+std::optional<int> AutoPolicy::memoCycles(InterceptPolicy& p, RolloutMemo& memo,
+                                          const InterceptContext& ctx, int beat) {
     const physics::Model& nf = nf_.of(*ctx.model);
     const SimState s0 = simStateOf(ctx);
     // Where the current state lies on the kept rollout (bit for bit), if it does.
@@ -89,12 +89,12 @@ int AutoPolicy::memoCycles(InterceptPolicy& p, RolloutMemo& memo, const Intercep
     for (;;) {
         const std::size_t steps = memo.states.size() - 1 - k;  // cycles played from s0
         // InterceptEnv's rule: kickable at k <= horizon is a success, else the limit.
-        if (memo.ended) return steps <= horizon ? static_cast<int>(steps) : -1;
-        if (steps >= horizon) return -1;
+        if (memo.ended && steps <= horizon) return static_cast<int>(steps);
+        if (memo.ended || steps >= horizon) return std::nullopt;
         // Needs more than steps + n cycles if the ball is out of reach for the next n.
         if (beat > 0 &&
             outOfReach(nf, memo.states.back(), beat - 1 - static_cast<int>(steps), reach_traj_, reach_))
-            return kCannotBeat;
+            return std::nullopt;
         SimState next = memo.states.back();
         c.self = next.self;
         c.ball = next.ball;
@@ -189,18 +189,19 @@ InterceptDecision AutoPolicy::decide(const InterceptContext& ctx) {
     // Both rollouts, through the memo where the policy is stateless. The learnt one only has to
     // tell whether it beats the base: it stops once outOfReach proves it needs base cycles or
     // more (horizon + 1 when the base does not make it), which cannot change the choice.
-    const int base = base_roll_->isStateless() ? memoCycles(*base_roll_, base_memo_, ctx, 0)
-                                               : rolloutCycles(*base_roll_, ctx);
-    const int beat = base >= 0 ? base : cfg_.horizon + 1;
-    const int learnt = learnt_roll_->isStateless()
-                           ? memoCycles(*learnt_roll_, learnt_memo_, ctx, beat)
-                           : rolloutCycles(*learnt_roll_, ctx);
-    // -1 = not within the horizon. Ties go to the model-based policy (known behaviour).
-    const bool take_learnt = learnt >= 0 && (base < 0 || learnt < base);
+    const std::optional<int> base = base_roll_->isStateless()
+                                        ? memoCycles(*base_roll_, base_memo_, ctx, 0)
+                                        : rolloutCycles(*base_roll_, ctx);
+    const int beat = base ? *base : cfg_.horizon + 1;
+    const std::optional<int> learnt = learnt_roll_->isStateless()
+                                          ? memoCycles(*learnt_roll_, learnt_memo_, ctx, beat)
+                                          : rolloutCycles(*learnt_roll_, ctx);
+    // None = not within the horizon (or, for learnt, proved not to beat the base). Ties go to
+    // the model-based policy (known behaviour).
+    const bool take_learnt = learnt && (!base || *learnt < *base);
     InterceptDecision d = take_learnt ? learnt_act_->decide(pc) : base_act_->decide(pc);
     ++choices_[take_learnt ? "learnt" : "mb"];
-    const int cycles = take_learnt ? learnt : base;
-    if (cycles >= 0) d.predicted_cycles = cycles;
+    if (const auto& cycles = take_learnt ? learnt : base) d.predicted_cycles = *cycles;
     return d;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,12 +93,14 @@ private:
         const physics::Model* world = nullptr;  ///< context the rollout's decisions saw
         ActionSet action_set = ActionSet::Classic;
     };
-    /// rolloutCycles(p, ctx) through the memo (p stateless): the cycles, -1 when not within the
-    /// horizon, or kCannotBeat when the rollout is proved to need `beat` or more cycles
-    /// (outOfReach; beat = 0: no such test, the exact answer).
-    int memoCycles(InterceptPolicy& p, RolloutMemo& memo, const InterceptContext& ctx, int beat);
-    static constexpr int kCannotBeat = -2;
-    int rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx);
+    /// rolloutCycles(p, ctx) through the memo (p stateless): the cycles; none when not within
+    /// the horizon or when the rollout is proved to need `beat` or more cycles (outOfReach;
+    /// beat = 0: no such test, the exact answer). Either way it cannot beat the other candidate.
+    std::optional<int> memoCycles(InterceptPolicy& p, RolloutMemo& memo, const InterceptContext& ctx,
+                                  int beat);
+    /// The cycles until kickable when `p` drives the player from ctx on the noise-free model,
+    /// none when not within the horizon.
+    std::optional<int> rolloutCycles(InterceptPolicy& p, const InterceptContext& ctx);
     InterceptDecision decideNoisy(const InterceptContext& ctx, const physics::Model& world);
 
     std::unique_ptr<InterceptPolicy> base_act_, base_roll_, learnt_act_, learnt_roll_;

@@ -7,6 +7,7 @@
 // rollouts, the planners' rollouts and the skill replay all run their episodes through it.
 
 #include <cstdint>
+#include <optional>
 
 #include "sim/physics/command.h"
 #include "sim/physics/model.h"
@@ -101,15 +102,29 @@ private:
     EpisodeEnd end_ = EpisodeEnd::Running;
 };
 
+/// Plays the episode in `env` (already reset) to its end with `policy`: each cycle the policy
+/// decides from `ctx` (its model, action set and world) with the current state's self and ball.
+/// The one loop for a policy's episode where nothing else is recorded (learn::runEpisode also
+/// times decisions and enforces the action set).
+inline void playEpisode(InterceptEnv& env, InterceptPolicy& policy, InterceptContext ctx) {
+    while (!env.done()) {
+        ctx.self = env.state().self;
+        ctx.ball = env.state().ball;
+        env.step(policy.decide(ctx).command);
+    }
+}
+
 /// An episode of `rule` (a callable (SimState, cycle) -> BodyCommand) from s with at most
-/// `cycles` cycles: the first cycle j in [0, cycles] at whose start the ball is kickable, or -1.
+/// `cycles` cycles: the first cycle j in [0, cycles] at whose start the ball is kickable; none
+/// when it is not kickable within `cycles`.
 template <class Rule>
-int rollout(const physics::Model& model, const SimState& s, int cycles, Rule&& rule,
-            physics::Rng& rng) {
+std::optional<int> rollout(const physics::Model& model, const SimState& s, int cycles, Rule&& rule,
+                           physics::Rng& rng) {
     InterceptEnv env(model, rng, cycles);
     env.reset(s);
     while (!env.done()) env.step(rule(env.state(), env.cycles()));
-    return env.success() ? env.cycles() : -1;
+    if (!env.success()) return std::nullopt;
+    return env.cycles();
 }
 
 }  // namespace rc2d::skills

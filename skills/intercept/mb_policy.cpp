@@ -35,12 +35,12 @@ InterceptDecision MbPolicy::decide(const InterceptContext& ctx) {
             reachable_so_far = true;
         }
         const geom::Vec2 target = traj_[tt];
-        const int n = rollout(model, s0, t,
-                              [&](const SimState& s, int) {
-                                  return turnOrDash(model, s.self, target, tol_);
-                              },
-                              rng);
-        if (n >= 0) return {turnOrDash(model, ctx.self, target, tol_), n};
+        const std::optional<int> n = rollout(model, s0, t,
+                                             [&](const SimState& s, int) {
+                                                 return turnOrDash(model, s.self, target, tol_);
+                                             },
+                                             rng);
+        if (n) return {turnOrDash(model, ctx.self, target, tol_), n};
     }
     // Nothing reachable within the horizon (known == horizon here): run for the ball's last
     // predicted position.

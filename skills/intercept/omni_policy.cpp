@@ -74,19 +74,18 @@ InterceptDecision OmniPolicy::decide(const InterceptContext& ctx) {
             reachable_so_far = true;
         }
         const Vec2 target = traj_[tt];
-        int best_n = -1;
+        std::optional<int> best_n;  // the fewest cycles of a candidate so far
         ph::BodyCommand best_cmd = ph::NoCommand{};
         for (Candidate c : all) {
             if (c == Candidate::OmniDash && !modern) continue;
-            const int limit = best_n >= 0 ? best_n - 1 : t;
+            const int limit = best_n ? *best_n - 1 : t;
             if (limit < 1) break;
-            const int n = rollout(model, s0, limit, candidateRule(c, target), rng);
-            if (n >= 0) {
+            if (const auto n = rollout(model, s0, limit, candidateRule(c, target), rng)) {
                 best_n = n;
                 best_cmd = candidateRule(c, target)(s0, 0);
             }
         }
-        if (best_n >= 0) return {best_cmd, best_n};
+        if (best_n) return {best_cmd, best_n};
     }
     return {turnOrDash(model, ctx.self, traj_.back(), loose), std::nullopt};
 }

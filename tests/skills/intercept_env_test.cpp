@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "skills/intercept/intercept_env.h"
 #include "skills/intercept/intercept_factory.h"
@@ -194,9 +195,9 @@ TEST(InterceptEnv, RolloutIsAnEpisodeOfARule) {
     ph::Rng rng(0);
     const SimState s = simStateOf(ballOnTheXAxis(5.0, -1.0), m);
     auto idle = [](const SimState&, int) -> ph::BodyCommand { return ph::NoCommand{}; };
-    EXPECT_EQ(rollout(m, s, 100, idle, rng), 5);
-    EXPECT_EQ(rollout(m, s, 5, idle, rng), 5);
-    EXPECT_EQ(rollout(m, s, 4, idle, rng), -1);
+    EXPECT_EQ(rollout(m, s, 100, idle, rng), std::optional<int>(5));
+    EXPECT_EQ(rollout(m, s, 5, idle, rng), std::optional<int>(5));
+    EXPECT_EQ(rollout(m, s, 4, idle, rng), std::nullopt);
     // The rule sees the cycle index of the state it is asked in.
     int last = -1;
     rollout(m, s, 100, [&](const SimState&, int j) -> ph::BodyCommand {

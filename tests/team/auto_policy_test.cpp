@@ -47,7 +47,8 @@ int episode(InterceptPolicy& p, const InterceptContext& ctx, int horizon = 100) 
                        c.ball = s.ball;
                        return p.decide(c).command;
                    },
-                   rng);
+                   rng)
+        .value_or(-1);
 }
 
 TEST(AutoPolicy, FallsBackToTheBasePolicyWithoutALearntModel) {
