@@ -13,6 +13,13 @@ namespace rc2d::agent {
 
 namespace {
 
+/// The cycle of the last see, none before the first one.
+std::optional<int> lastSee(const wm::WorldModel& wm) {
+    if (wm.seeThisCycle()) return wm.time();
+    if (const auto since = wm.cyclesSinceSee()) return wm.time() - *since;
+    return std::nullopt;
+}
+
 using geom::degToRad;
 using geom::normalizeRad;
 using geom::radToDeg;
@@ -69,10 +76,11 @@ int ViewRules::interval(ViewWidth w) {
     return 2;
 }
 
-int ViewRules::nextSee(ViewWidth w, int now, int last_see) {
+int ViewRules::nextSee(ViewWidth w, int now, std::optional<int> last_see) {
     // VisualSenderPlayerV1::sendVisual: the counter counts cycles since the last see and is
     // compared with the interval of the width in force when the see is due.
-    return std::max(now + 1, last_see + interval(w));
+    if (!last_see) return now + 1;
+    return std::max(now + 1, *last_see + interval(w));
 }
 
 void LookPlanner::observe(const wm::WorldModel& wm) {
@@ -161,7 +169,7 @@ LookPlanner::Pose LookPlanner::nextPose(const wm::WorldModel& wm,
 double LookPlanner::bestLook(const wm::WorldModel& wm, double body_rad, bool neck_only,
                              double* best_head_rad, ViewWidth* best_width, double* best_neck_deg) const {
     const int now = wm.time();
-    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
+    const std::optional<int> last_see = lastSee(wm);
     double best = -1.0, best_n = 1e9;
     for (ViewWidth w : kWidths) {
         if (!allowed(w)) continue;
@@ -225,7 +233,7 @@ LookCommand LookPlanner::plan(const wm::WorldModel& wm, const physics::BodyComma
 
 LookCommand LookPlanner::track(const wm::WorldModel& wm, const Pose& next) {
     const int now = wm.time();
-    const int last_see = wm.seeThisCycle() ? now : now - wm.cyclesSinceSee();
+    const std::optional<int> last_see = lastSee(wm);
     const auto& b = wm.ball();
     const wm::Cov2 pc = b.pos_cov;
     const wm::Cov2 vc = wm.ballVelCov();

@@ -29,8 +29,8 @@ struct ViewRules {
     /// Cycles between sees of a width: 1, 2, 3.
     static int interval(net::ViewWidth w);
     /// The cycle of the next see if the width is w from now on, given the cycle now and the
-    /// cycle of the last see.
-    static int nextSee(net::ViewWidth w, int now, int last_see);
+    /// cycle of the last see (none before the first see: the next cycle).
+    static int nextSee(net::ViewWidth w, int now, std::optional<int> last_see);
 };
 
 /// What the body does while the ball is searched for (its command is otherwise idle).

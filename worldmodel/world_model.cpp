@@ -23,7 +23,11 @@ constexpr int kAnonymousMemoryCycles = 3;      // players seen without a number 
 /// [v, v+1) for v > 0, (v-1, v] for v < 0 and (-1, 1) for 0; take the middle.
 double untruncate(double v) { return v > 0.0 ? v + 0.5 : (v < 0.0 ? v - 0.5 : 0.0); }
 
-bool movingMode(net::PlayMode m) { return m != net::PlayMode::BeforeKickOff && m != net::PlayMode::TimeOver; }
+/// Whether the server moves the players this cycle: not before kick-off (the step zeroes every
+/// velocity), not at time over (no step at all).
+bool movingMode(net::PlayMode m) {
+    return m != net::PlayMode::TimeOver && physics::stepModeOf(m) != physics::StepMode::BeforeKickOff;
+}
 
 }  // namespace
 
@@ -85,12 +89,6 @@ double WorldModel::kickableArea() const {
 }
 
 double WorldModel::playerDecay() const { return model_.type(knownTypeIndex(self_.type, model_)).player_decay; }
-
-physics::StepMode WorldModel::stepMode() const {
-    if (play_mode_ == net::PlayMode::BeforeKickOff) return physics::StepMode::BeforeKickOff;
-    if (play_mode_ == net::PlayMode::PlayOn) return physics::StepMode::PlayOn;
-    return physics::StepMode::SetPlay;
-}
 
 void WorldModel::onCommandsSent(const physics::PlayerCommands& commands) {
     sent_ = commands;
@@ -163,7 +161,8 @@ void WorldModel::recomputeSelfVelocity() {
 void WorldModel::onSenseBody(const net::SenseBody& sb) {
     const int steps = have_time_ ? std::max(1, sb.time - time_) : 0;
     const Vec2 pos_before = self_.pos;
-    const auto mode = stepMode();
+    // The physics' one play-mode mapping (kicks in offside/foul modes have no effect, etc.).
+    const physics::StepMode mode = physics::stepModeOf(play_mode_);
     for (int i = 0; i < std::min(steps, 50); ++i) predictOneStep(i == 0, mode);
     sent_ = {};
     kicked_ = false;

@@ -117,8 +117,11 @@ public:
     bool fullstateThisCycle() const { return fullstate_time_ == time_ && have_time_; }
     /// Sees received so far (time stands still before kick-off, so cycles cannot count them).
     long seeCount() const { return see_count_; }
-    /// Cycles since the last see (0: a see arrived this cycle; large before the first one).
-    int cyclesSinceSee() const { return see_time_ < 0 ? 1000 : time_ - see_time_; }
+    /// Cycles since the last see (0: a see arrived this cycle); none before the first one.
+    std::optional<int> cyclesSinceSee() const {
+        if (see_time_ < 0) return std::nullopt;
+        return time_ - see_time_;
+    }
     /// The ball filter's velocity covariance ((m/cycle)², own frame).
     Cov2 ballVelCov() const { return ball_filter_.velCov(); }
     /// Converts an own-frame point to the server's world frame.
@@ -131,7 +134,6 @@ public:
 private:
     void rebuildModel();
     void predictOneStep(bool with_commands, physics::StepMode mode);
-    physics::StepMode stepMode() const;
     void applyBallObservation(const net::SeenBall& b);
     void recomputeSelfVelocity();
 

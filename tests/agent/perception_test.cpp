@@ -71,6 +71,8 @@ TEST(ViewRules, NextSeeFollowsTheServersCounter) {
     EXPECT_EQ(ViewRules::nextSee(net::ViewWidth::Wide, 10, 9), 12);
     EXPECT_EQ(ViewRules::nextSee(net::ViewWidth::Wide, 10, 5), 11);
     EXPECT_EQ(ViewRules::nextSee(net::ViewWidth::Normal, 10, 9), 11);
+    // Before the first see: the next cycle, whatever the width.
+    EXPECT_EQ(ViewRules::nextSee(net::ViewWidth::Wide, 10, std::nullopt), 11);
 }
 
 // A ball seen 40 degrees to the left of the body, the player at rest: the next see holds it in

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 
 #include "net/protocol/commands.h"
@@ -112,6 +113,51 @@ TEST(WorldModel, MoveIsAppliedAtOnceAndBallIsPredictedWhenUnseen) {
     EXPECT_EQ(w2.ball().cycles_since_seen, 2);
     // Two noise-free steps: 1 + 0.94 metres further.
     EXPECT_NEAR(w2.ball().pos.x - p0.x, 1.0 * w2.ball().vel.x / (0.94 * 0.94) * (1 + 0.94), 0.05);
+}
+
+// The prediction steps in the physics' step mode of the play mode (physics::stepModeOf, the one
+// mapping): a kick sent in play_on moves the ball, one sent while offside is called has no
+// effect (Player::kick's mode list), where a set play's kick would.
+TEST(WorldModel, AKickIsPredictedOnlyInModesWhereKicksWork) {
+    auto kickedBallSpeed = [](net::PlayMode mode) {
+        WorldModel wm = localisedAt({0, 0}, 0.0, mode);
+        net::See see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
+        net::SeenBall b;
+        b.obs.dist = 0.5;  // straight ahead, inside type 0's kickable area (1.085 m)
+        b.obs.dir_deg = 0.0;
+        see.ball = b;
+        wm.onSee(see);
+        EXPECT_TRUE(wm.ball().known);
+        EXPECT_NEAR(wm.ball().vel.norm(), 0.0, 1e-9);
+        physics::PlayerCommands c;
+        c.body = physics::Kick{100.0, 0.0};
+        wm.onCommandsSent(c);
+        wm.onSenseBody(senseBody(1));
+        return wm.ball().vel.norm();
+    };
+    EXPECT_GT(kickedBallSpeed(net::PlayMode::PlayOn), 1.5);
+    EXPECT_GT(kickedBallSpeed(net::PlayMode::FreeKickL), 1.5);
+    EXPECT_NEAR(kickedBallSpeed(net::PlayMode::OffsideR), 0.0, 1e-9);
+    EXPECT_NEAR(kickedBallSpeed(net::PlayMode::FoulChargeL), 0.0, 1e-9);
+}
+
+// The cycles since the last see: none before the first one, then counted from it.
+TEST(WorldModel, CyclesSinceSeeIsNoneBeforeTheFirstSee) {
+    WorldModel wm;
+    net::InitReply init;
+    init.side = net::Side::Left;
+    init.unum = 7;
+    init.play_mode = net::PlayMode::PlayOn;
+    wm.onInit(init, "Us", false);
+    wm.onSenseBody(senseBody(3));
+    EXPECT_EQ(wm.cyclesSinceSee(), std::nullopt);
+    net::See see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
+    see.time = 3;
+    wm.onSee(see);
+    EXPECT_EQ(wm.cyclesSinceSee(), std::optional<int>(0));
+    wm.onSenseBody(senseBody(4));
+    wm.onSenseBody(senseBody(5));
+    EXPECT_EQ(wm.cyclesSinceSee(), std::optional<int>(2));
 }
 
 TEST(WorldModel, RefereeModesAndGoals) {
