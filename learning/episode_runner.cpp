@@ -32,7 +32,7 @@ EpisodeTrace runEpisode(skills::InterceptPolicy& policy, const Situation& situat
             d = skills::decideIntercept(policy, plan_model, s.self, s.ball, options.action_set,
                                         &violation, &env_model);
         }
-        if (env.cycles() == 0 && d.predicted_cycles) trace.first_prediction = *d.predicted_cycles;
+        if (env.cycles() == 0) trace.first_prediction = d.predicted_cycles;
         if (violation) ++trace.action_violations;
         env.step(d.command);
     }

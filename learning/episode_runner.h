@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "learning/episode.h"
@@ -22,7 +23,7 @@ struct EpisodeTrace {
     EpisodeResult result;
     std::vector<double> decision_us;  ///< per decide() call, when timed
     int action_violations = 0;  ///< commands outside the action set (replaced by no command)
-    int first_prediction = -1;  ///< the policy's predicted cycles at cycle 0, -1 if none
+    std::optional<int> first_prediction;  ///< the policy's predicted cycles at cycle 0, if any
 };
 
 /// Runs one episode in a skills::InterceptEnv of `env_model` and `rng` with max_cycles as its

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,9 @@ struct Distribution {
     double p90 = 0.0;
     double p99 = 0.0;
     double max = 0.0;
-    /// Share of samples within a per-sample bound (e.g. the server's noise limit); negative
-    /// when no bound applies.
-    double within_bound = -1.0;
+    /// Share of samples within a per-sample bound (e.g. the server's noise limit); none when
+    /// no bound applies.
+    std::optional<double> within_bound;
 };
 
 /// Summarises samples (sorted in place). bounds, if not empty, holds one bound per sample.

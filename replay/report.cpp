@@ -56,7 +56,7 @@ void writeFidelitySection(std::ostream& os, const FidelityReport& rep) {
     for (const auto& r : rep.rows) {
         const auto& d = r.dist;
         const std::string within =
-            d.within_bound < 0.0 ? "-" : fmt::format("{:.2f}%", 100.0 * d.within_bound);
+            d.within_bound ? fmt::format("{:.2f}%", 100.0 * *d.within_bound) : std::string("-");
         fmt::print(os, "{:<30} {:>7} {:>9.5f} {:>9.5f} {:>9.5f} {:>9.5f} {:>9.5f} {:>9}  {} ({})\n",
                    r.name, d.n, d.mean, d.median, d.p90, d.p99, d.max, within,
                    r.bound.empty() ? "none" : r.bound, r.unit);

@@ -245,9 +245,9 @@ void Session::setUpType() {
     const params::ServerParams& sp = link_->serverParams();
     if (!link_->haveServerParams()) log_.warn("no (server_param ...) received; using v19 defaults");
     int type = 0;
-    if (o_.player_type >= 0) {
-        link_->send(tc::ChangePlayerType{o_.team, o_.unum, o_.player_type});
-        type = o_.player_type;
+    if (o_.player_type) {
+        link_->send(tc::ChangePlayerType{o_.team, o_.unum, *o_.player_type});
+        type = *o_.player_type;
     } else {
         log_.warn("--player-type -1: the player's type is not known to the trainer; assuming 0");
     }
@@ -273,7 +273,7 @@ void Session::setUpType() {
 }
 
 TrialConfig Session::trialConfig(const BenchSituation& bs) {
-    const int want = bs.has_player_type ? bs.situation.player_type : std::max(0, o_.player_type);
+    const int want = bs.has_player_type ? bs.situation.player_type : o_.player_type.value_or(0);
     TrialConfig c;
     if (want != current_type_) {
         c.change_type = want;

@@ -25,7 +25,8 @@ struct BenchOptions {
     // The tested player.
     std::string team = "RC2D";
     int unum = 2;
-    int player_type = 0;  ///< forced with change_player_type; -1 keeps the player's (assumed 0)
+    /// Forced with change_player_type; none keeps the player's (assumed type 0).
+    std::optional<int> player_type = 0;
     std::vector<std::string> player_cmds;  ///< /bin/sh -c templates with {port} and {team}
     int release_first = 0;  ///< SIGTERM the first N started players (e.g. a goalie role)
     // The server.

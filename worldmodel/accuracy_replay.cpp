@@ -198,7 +198,7 @@ AccuracyReplay replayAccuracy(std::istream& in) {
                     if (in_episode && m.ball && m.time >= ep.start_time) {
                         ++ball_sees;
                         ball_seen_this_cycle = true;
-                        if (ep.first_seen < 0) ep.first_seen = m.time - ep.start_time;
+                        if (!ep.first_seen) ep.first_seen = m.time - ep.start_time;
                     }
                 } else if constexpr (std::is_same_v<T, net::Hear>) {
                     wm.onHear(m);

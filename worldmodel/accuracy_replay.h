@@ -3,6 +3,7 @@
 
 #include <array>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,10 +33,11 @@ struct EpisodeLook {
     int start_time = 0;            ///< first play_on cycle (the player's first decision)
     double ball_dir_deg = 0.0;     ///< true ball direction relative to the body at the start
     double ball_dist = 0.0;        ///< true distance at the start (m)
-    int first_seen = -1;           ///< cycles from the start to the first see showing the ball
+    /// Cycles from the start to the first see showing the ball; none if no see showed it.
+    std::optional<int> first_seen;
     /// Ball velocity error (m/cycle) at the decision after the k-th see showing the ball
-    /// (index k-1, k = 1..5); negative where the episode ended before.
-    std::array<double, 5> vel_err_after_sees{-1, -1, -1, -1, -1};
+    /// (index k-1, k = 1..5); none where the episode ended before.
+    std::array<std::optional<double>, 5> vel_err_after_sees{};
     int cycles = 0;                ///< decisions in the episode
 };
 

@@ -33,6 +33,7 @@ struct BenchArgs {
     std::string connect;
     std::string server;
     int trainer_port = 0;
+    int player_type = 0;  ///< --player-type; -1 (keep the player's) becomes opt.player_type none
     int progress_every = 100;
     bool quiet = false;
 };
@@ -72,6 +73,7 @@ int runBench(BenchArgs& a) {
     if (a.limit > 0 && static_cast<std::size_t>(a.limit) < situations.size())
         situations.resize(static_cast<std::size_t>(a.limit));
     a.opt.situations_name = a.situations;
+    a.opt.player_type = a.player_type >= 0 ? std::optional<int>(a.player_type) : std::nullopt;
 
     if (!a.connect.empty()) {
         const auto colon = a.connect.rfind(':');
@@ -161,7 +163,7 @@ std::function<int()> setupServerBench(CLI::App& app) {
     app.add_option("--unum", o.unum, "uniform number of the tested player")
         ->check(CLI::Range(1, 11))
         ->capture_default_str();
-    app.add_option("--player-type", o.player_type,
+    app.add_option("--player-type", a->player_type,
                    "force this player type with change_player_type; -1 keeps the player's")
         ->check(CLI::Range(-1, 17))
         ->capture_default_str();

@@ -131,14 +131,14 @@ std::function<int()> setup(CLI::App& app) {
             int never = 0;
             std::array<std::vector<double>, 5> vel;
             for (const auto& e : episodes) {
-                if (e.first_seen < 0) {
+                if (!e.first_seen) {
                     ++never;
                 } else {
-                    all.push_back(e.first_seen);
-                    (std::abs(e.ball_dir_deg) > 90.0 ? behind : ahead).push_back(e.first_seen);
+                    all.push_back(*e.first_seen);
+                    (std::abs(e.ball_dir_deg) > 90.0 ? behind : ahead).push_back(*e.first_seen);
                 }
                 for (std::size_t k = 0; k < 5; ++k)
-                    if (e.vel_err_after_sees[k] >= 0.0) vel[k].push_back(e.vel_err_after_sees[k]);
+                    if (e.vel_err_after_sees[k]) vel[k].push_back(*e.vel_err_after_sees[k]);
             }
             auto stat = [](const std::vector<double>& v) {
                 return nlohmann::json{{"n", v.size()}, {"mean", meanOf(v)},

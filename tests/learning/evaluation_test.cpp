@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "learning/evaluation.h"
 #include "learning/situations.h"
@@ -65,7 +66,7 @@ TEST(Evaluation, EpisodeCountsCyclesLikeTheBenchmark) {
     const EpisodeTrace t = runEpisode(*p, s, env, env, rng, {});
     EXPECT_EQ(t.result.cycles, 6);
     EXPECT_TRUE(t.result.success);
-    EXPECT_EQ(t.first_prediction, 6);
+    EXPECT_EQ(t.first_prediction, std::optional<int>(6));
     EXPECT_EQ(t.action_violations, 0);
 }
 

@@ -69,8 +69,9 @@ TEST_F(FidelityTest, CommandsOneCycleLateAreDetected) {
     TextLog shifted = *text_;
     for (auto& c : shifted.cycles) c.time += 1;
     const auto rep = measureOneStepFidelity(*game_, shifted, modelFromLog(*game_));
-    EXPECT_LT(row(rep, "player stamina").dist.within_bound, 0.9);
-    EXPECT_LT(row(rep, "player body, no turn").dist.within_bound, 0.95);
+    // value(): a row without a bound must fail here, not compare as less than anything.
+    EXPECT_LT(row(rep, "player stamina").dist.within_bound.value(), 0.9);
+    EXPECT_LT(row(rep, "player body, no turn").dist.within_bound.value(), 0.95);
 }
 
 TEST_F(FidelityTest, NoisyPredictionIsWorseThanTheNoiseFreeOne) {
