@@ -49,12 +49,10 @@ Situation drawCanonicalSituation(ph::Rng& rng, const ph::Model& model, std::int6
 
 double difficultyA(const ph::Model& noise_free, const Situation& sit) {
     skills::MbPolicy mb(skills::TurnTolerance{});
-    skills::InterceptContext ctx;
-    ctx.model = &noise_free;
-    ph::Rng rng(0);
+    ph::Rng rng(0);  // the noise-free model never draws
     skills::InterceptEnv env(noise_free, rng);
     env.reset(sit);
-    skills::playEpisode(env, mb, ctx);
+    skills::playEpisode(env, mb, {&noise_free});
     // An interception only at the limit itself counts as none (A = 0), as it always has.
     if (!env.success() || env.cycles() == skills::kInterceptHorizon) return 0.0;
     const skills::SimState& s = env.state();

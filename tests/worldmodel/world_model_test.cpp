@@ -35,13 +35,19 @@ net::SenseBody senseBody(int time, double speed = 0.0, double speed_dir = 0.0, d
     return sb;
 }
 
-WorldModel localisedAt(Vec2 pos, double body_deg, net::PlayMode mode = net::PlayMode::PlayOn) {
+// Left side, unum 7, in `mode`; nothing sensed yet.
+WorldModel initialised(net::PlayMode mode) {
     WorldModel wm;
     net::InitReply init;
     init.side = net::Side::Left;
     init.unum = 7;
     init.play_mode = mode;
     wm.onInit(init, "Us", false);
+    return wm;
+}
+
+WorldModel localisedAt(Vec2 pos, double body_deg, net::PlayMode mode = net::PlayMode::PlayOn) {
+    WorldModel wm = initialised(mode);
     wm.onSenseBody(senseBody(0));
     wm.onSee(rc2d::wm::test::synthSee(pos, degToRad(body_deg), 60.0));
     return wm;
@@ -143,12 +149,7 @@ TEST(WorldModel, AKickIsPredictedOnlyInModesWhereKicksWork) {
 
 // The cycles since the last see: none before the first one, then counted from it.
 TEST(WorldModel, CyclesSinceSeeIsNoneBeforeTheFirstSee) {
-    WorldModel wm;
-    net::InitReply init;
-    init.side = net::Side::Left;
-    init.unum = 7;
-    init.play_mode = net::PlayMode::PlayOn;
-    wm.onInit(init, "Us", false);
+    WorldModel wm = initialised(net::PlayMode::PlayOn);
     wm.onSenseBody(senseBody(3));
     EXPECT_EQ(wm.cyclesSinceSee(), std::nullopt);
     net::See see = rc2d::wm::test::synthSee({0, 0}, 0.0, 60.0);
