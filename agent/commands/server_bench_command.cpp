@@ -15,6 +15,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "agent/cli.h"
 #include "agent/subcommand.h"
 #include "rig/bench_session.h"
 #include "rig/server_config.h"
@@ -32,6 +33,7 @@ struct BenchArgs {
     std::string connect;
     std::string server;
     int trainer_port = 0;
+    int player_type = 0;  ///< --player-type; -1 (keep the player's) becomes opt.player_type none
     int progress_every = 100;
     bool quiet = false;
 };
@@ -65,14 +67,13 @@ int runBench(BenchArgs& a) {
     log->set_pattern("[server-bench] %^%l%$: %v");
     log->set_level(a.quiet ? spdlog::level::warn : spdlog::level::info);
 
-    auto set = rc2d::rig::readBenchSituations(a.situations);
-    if (!set.ok()) {
-        std::cerr << "rc2d server-bench: " << set.error << "\n";
-        return 2;
-    }
-    if (a.limit > 0 && static_cast<std::size_t>(a.limit) < set.situations.size())
-        set.situations.resize(static_cast<std::size_t>(a.limit));
+    auto read = rc2d::rig::readBenchSituations(a.situations);
+    if (!read) return rc2d::agent::fail("server-bench", read.error().describe());
+    std::vector<rc2d::rig::BenchSituation> situations = std::move(*read);
+    if (a.limit > 0 && static_cast<std::size_t>(a.limit) < situations.size())
+        situations.resize(static_cast<std::size_t>(a.limit));
     a.opt.situations_name = a.situations;
+    a.opt.player_type = a.player_type >= 0 ? std::optional<int>(a.player_type) : std::nullopt;
 
     if (!a.connect.empty()) {
         const auto colon = a.connect.rfind(':');
@@ -126,7 +127,7 @@ int runBench(BenchArgs& a) {
         }
     };
 
-    const auto outcome = rc2d::rig::runServerBench(a.opt, set.situations, sinks);
+    const auto outcome = rc2d::rig::runServerBench(a.opt, situations, sinks);
     if (!a.summary.empty()) {
         std::ofstream sf(a.summary);
         sf << outcome.summary.dump(1) << "\n";
@@ -137,7 +138,7 @@ int runBench(BenchArgs& a) {
     if (!outcome.results.empty()) std::cerr << "[server-bench] " << rc2d::rig::summaryLine(s) << "\n";
     if (outcome.exit_code >= 128) {
         std::cerr << "rc2d server-bench: interrupted after " << outcome.results.size() << " of "
-                  << set.situations.size() << " situations; every started process stopped\n";
+                  << situations.size() << " situations; every started process stopped\n";
     } else if (!outcome.error.empty()) {
         std::cerr << "rc2d server-bench: " << outcome.error << "\n";
     }
@@ -162,7 +163,7 @@ std::function<int()> setupServerBench(CLI::App& app) {
     app.add_option("--unum", o.unum, "uniform number of the tested player")
         ->check(CLI::Range(1, 11))
         ->capture_default_str();
-    app.add_option("--player-type", o.player_type,
+    app.add_option("--player-type", a->player_type,
                    "force this player type with change_player_type; -1 keeps the player's")
         ->check(CLI::Range(-1, 17))
         ->capture_default_str();
