@@ -147,7 +147,9 @@ double actionValue(const ph::Model& noise_free, const SimState& s, const LearntA
 void actionValues(const ph::Model& noise_free, const SimState& s,
                   std::span<const LearntAction> actions, const valuefn::ValueFunction& v,
                   std::span<double> q) {
-    ph::Rng rng(0);  // the model is noise-free: never drawn from
+    // The model is noise-free, so rng is never drawn from: one per thread, not one per call
+    // (seeding an mt19937_64 was 14% of a grid TD(1) episode).
+    thread_local ph::Rng rng(0);
     constexpr std::size_t kChunk = kLookaheadChunk;
     SimState next[kChunk];
     double val[kChunk];
