@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -17,7 +19,10 @@ double CaseBaseValue::evaluate(std::span<const double> x) const {
     if (size() == 0) return cfg_.initial_value;
     double bd[CaseIndex::kMaxK];
     std::size_t bi[CaseIndex::kMaxK];
-    const int have = index_.nearest(x, cfg_.k, bd, bi);
+    return weighted(bd, bi, index_.nearest(x, cfg_.k, bd, bi));
+}
+
+double CaseBaseValue::weighted(const double* bd, const std::size_t* bi, int have) const {
     if (bd[0] < 1e-18) return values_[bi[0]];
     double num = 0.0, den = 0.0;
     for (int j = 0; j < have; ++j) {
@@ -26,6 +31,47 @@ double CaseBaseValue::evaluate(std::span<const double> x) const {
         den += w;
     }
     return num / den;
+}
+
+void CaseBaseValue::evaluateBatch(std::span<const double> xs, std::span<double> out) const {
+    const std::size_t d = static_cast<std::size_t>(cfg_.dim);
+    if (size() == 0 || d < 2 || d > static_cast<std::size_t>(CaseIndex::kMaxSharedDim)) {
+        ValueFunction::evaluateBatch(xs, out);
+        return;
+    }
+    // A shared pass costs about one linear scan plus a short list per query, a tree query
+    // about half a scan: from three rows on the group is cheaper.
+    constexpr int kMinGroup = 3;
+    constexpr std::size_t kChunk = CaseIndex::kMaxShared;
+    const std::size_t prefix_bytes = (d - 1) * sizeof(double);
+    double last[kChunk], bd[kChunk * CaseIndex::kMaxK];
+    std::size_t bi[kChunk * CaseIndex::kMaxK], row[kChunk];
+    int have[kChunk];
+    for (std::size_t c0 = 0; c0 < out.size(); c0 += kChunk) {
+        const std::size_t m = std::min(kChunk, out.size() - c0);
+        std::uint64_t done = 0;
+        for (std::size_t i = 0; i < m; ++i) {
+            if (done >> i & 1U) continue;
+            const double* lead = &xs[(c0 + i) * d];
+            int g = 0;
+            for (std::size_t j = i; j < m; ++j) {
+                const double* xj = &xs[(c0 + j) * d];
+                if ((done >> j & 1U) || std::memcmp(xj, lead, prefix_bytes) != 0) continue;
+                row[g] = j;
+                last[g++] = xj[d - 1];
+            }
+            if (g < kMinGroup) {
+                out[c0 + i] = evaluate(xs.subspan((c0 + i) * d, d));
+                done |= std::uint64_t{1} << i;
+                continue;
+            }
+            index_.nearestSharedPrefix({lead, d - 1}, {last, static_cast<std::size_t>(g)}, cfg_.k, bd, bi, have);
+            for (int q = 0; q < g; ++q) {
+                out[c0 + row[q]] = weighted(bd + q * CaseIndex::kMaxK, bi + q * CaseIndex::kMaxK, have[q]);
+                done |= std::uint64_t{1} << row[q];
+            }
+        }
+    }
 }
 
 void CaseBaseValue::update(std::span<const double> x, double target, double rate) {

@@ -30,6 +30,9 @@ public:
     std::string kind() const override { return "casebase"; }
     int inputDim() const override { return cfg_.dim; }
     double evaluate(std::span<const double> x) const override;
+    /// evaluate() of every row, bit for bit; rows that agree in all coordinates but the last
+    /// (the turn successors of one decision) share one kNN pass (CaseIndex::nearestSharedPrefix).
+    void evaluateBatch(std::span<const double> xs, std::span<double> out) const override;
     /// Batch: update() for every sample, in order.
     FitReport fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) override;
     void update(std::span<const double> x, double target, double rate) override;
@@ -46,6 +49,8 @@ public:
 
 private:
     void compact();
+    /// The inverse-distance-weighted value of `have` neighbours in (distance², index) order.
+    double weighted(const double* d2, const std::size_t* idx, int have) const;
 
     Config cfg_;
     double radius_;

@@ -4,6 +4,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -148,6 +149,54 @@ int CaseIndex::nearest(std::span<const double> x, int k, double* d2, std::size_t
     const std::size_t d = static_cast<std::size_t>(dim_);
     for (std::size_t i = built_; i < size(); ++i) r.offer(dist2(&points_[i * d], x.data(), dim_), i);
     return r.count();
+}
+
+void CaseIndex::nearestSharedPrefix(std::span<const double> prefix, std::span<const double> last,
+                                    int k, double* d2, std::size_t* idx, int* counts) const {
+    const int nq = static_cast<int>(std::min<std::size_t>(last.size(), kMaxShared));
+    const int kk = std::min<int>({k, kMaxK, static_cast<int>(size())});
+    if (kk <= 0) {
+        std::fill(counts, counts + nq, 0);
+        return;
+    }
+    const std::size_t d = static_cast<std::size_t>(dim_), n = size();
+    // Pass 1: the kShortlist points nearest in the shared coordinates by (partial distance²,
+    // index), in a max-heap; the partial sums are dist2's first dim-1 additions.
+    struct Cand {
+        double pre;
+        std::size_t i;
+    };
+    auto less = [](const Cand& a, const Cand& b) { return a.pre < b.pre || (a.pre == b.pre && a.i < b.i); };
+    Cand c[kShortlist];
+    int m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double pre = dist2(&points_[i * d], prefix.data(), dim_ - 1);
+        if (m < kShortlist) {
+            c[m++] = {pre, i};
+            std::push_heap(c, c + m, less);
+        } else if (pre < c[0].pre) {  // in index order an equal partial sum never displaces
+            std::pop_heap(c, c + m, less);
+            c[m - 1] = {pre, i};
+            std::push_heap(c, c + m, less);
+        }
+    }
+    // Every point outside the shortlist has a partial sum, so a distance², >= t.
+    const double t = static_cast<std::size_t>(m) == n ? std::numeric_limits<double>::infinity() : c[0].pre;
+    std::array<double, kMaxSharedDim> x{};
+    std::copy(prefix.begin(), prefix.begin() + (dim_ - 1), x.begin());
+    for (int g = 0; g < nq; ++g) {
+        const double a = last[static_cast<std::size_t>(g)];
+        double* gd = d2 + g * kMaxK;
+        std::size_t* gi = idx + g * kMaxK;
+        ExactKnn r(kk, gd, gi);
+        for (int j = 0; j < m; ++j) r.offer(addSquare(c[j].pre, points_[c[j].i * d + d - 1] - a), c[j].i);
+        if (gd[kk - 1] < t) {
+            counts[g] = r.count();
+        } else {  // a point outside the shortlist could still be as near: the tree decides
+            x[d - 1] = a;
+            counts[g] = nearest({x.data(), d}, k, gd, gi);
+        }
+    }
 }
 
 }  // namespace rc2d::valuefn

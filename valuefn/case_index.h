@@ -36,6 +36,22 @@ public:
     /// calls (no mutation, no allocation for d = 6).
     int nearest(std::span<const double> x, int k, double* d2, std::size_t* idx) const;
 
+    /// How many queries nearestSharedPrefix answers per call, and the largest dim it serves.
+    static constexpr int kMaxShared = 64;
+    static constexpr int kMaxSharedDim = 64;
+    /// nearest() for up to kMaxShared queries that agree in every coordinate but the last (the
+    /// greedy lookahead's turn successors: only the body direction differs): query g is
+    /// (prefix[0..dim-2], last[g]). Query g's answer goes to d2[g*kMaxK ...], idx[g*kMaxK ...],
+    /// its count to counts[g]: the same answer as nearest() for that query, bit for bit, ties
+    /// included. One pass over the points finds the candidate set C (the kShortlist points
+    /// nearest to the shared part, at most T away in it); a query whose k-th distance² within C
+    /// is below T has its answer in C (every other point is at least T away), the others go
+    /// through nearest(). 2 <= dim <= kMaxSharedDim. No allocation; thread-safe like nearest().
+    void nearestSharedPrefix(std::span<const double> prefix, std::span<const double> last, int k,
+                             double* d2, std::size_t* idx, int* counts) const;
+    /// Size of nearestSharedPrefix's candidate set.
+    static constexpr int kShortlist = 64;
+
     /// The squared distance the search uses (coordinate order).
     static double dist2(const double* a, const double* b, int dim) {
         double s = 0.0;
@@ -45,6 +61,10 @@ public:
         }
         return s;
     }
+    /// dist2 continued from the partial sum `pre` of the first coordinates: dist2(a, b, dim)
+    /// == addSquare(dist2(a, b, dim - 1), a[dim-1] - b[dim-1]) bit for bit (the same additions
+    /// in the same order).
+    static double addSquare(double pre, double e) { return pre + e * e; }
 
 private:
     struct Tree;
