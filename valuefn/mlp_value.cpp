@@ -176,70 +176,115 @@ void MlpValue::evaluateBatch(std::span<const double> xs, std::span<double> out) 
     }
 }
 
-double MlpValue::chunkGradient(const Eigen::MatrixXd& Xt, const Eigen::VectorXd& yn,
-                               Eigen::Index c0, Eigen::Index c1, std::vector<double>& grad) const {
+/// One thread's columns [c0, c1) of the data: its inputs (a copy, constant over the fit), the
+/// activations of every layer, the deltas of every layer and its gradient.
+struct MlpChunk {
+    Eigen::Index c0 = 0, c1 = 0;
+    std::vector<Eigen::MatrixXd> act;    ///< act[0]: the inputs; act[l+1]: layer l's output
+    std::vector<Eigen::MatrixXd> delta;  ///< delta[l]: d(sse)/d(net input of layer l)
+    Eigen::MatrixXd back;                ///< W^T delta, before the sigmoid's derivative
+    std::vector<double> grad;
+    double sse = 0.0;
+};
+
+struct MlpValue::GradWorkspace {
+    Eigen::VectorXd yn;  ///< targets in net units
+    Eigen::Index n = 0;
+    std::vector<MlpChunk> chunks;
+};
+
+MlpValue::GradWorkspace MlpValue::makeWorkspace(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                                int threads) const {
+    GradWorkspace ws;
+    ws.n = X.rows();
+    ws.yn = (y.array() - cfg_.output_offset) / cfg_.output_scale;
+    const Eigen::Index N = ws.n;
+    threads = std::max(1, std::min<int>(threads, static_cast<int>(N / 256) + 1));
     const std::size_t L = cfg_.layers.size() - 1;
-    const Eigen::Index n = c1 - c0;
-    std::vector<Eigen::MatrixXd> act(L + 1);
-    act[0] = Xt.middleCols(c0, n);
+    ws.chunks.resize(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t) {
+        MlpChunk& ch = ws.chunks[static_cast<std::size_t>(t)];
+        ch.c0 = N * t / threads;
+        ch.c1 = N * (t + 1) / threads;
+        const Eigen::Index n = ch.c1 - ch.c0;
+        ch.act.resize(L + 1);
+        ch.act[0] = X.middleRows(ch.c0, n).transpose();
+        ch.delta.resize(L);
+        for (std::size_t l = 0; l < L; ++l) {
+            ch.act[l + 1].resize(cfg_.layers[l + 1], n);
+            ch.delta[l].resize(cfg_.layers[l + 1], n);
+        }
+        ch.grad.assign(params_.size(), 0.0);
+    }
+    return ws;
+}
+
+double MlpValue::chunkGradient(GradWorkspace& ws, std::size_t t) const {
+    MlpChunk& ch = ws.chunks[t];
+    const std::size_t L = cfg_.layers.size() - 1;
+    const Eigen::Index n = ch.c1 - ch.c0;
+    auto& act = ch.act;
     for (std::size_t l = 0; l < L; ++l) {
         CMatMap W(&params_[wOffset(l)], cfg_.layers[l + 1], cfg_.layers[l]);
         CVecMap b(&params_[bOffset(l)], cfg_.layers[l + 1]);
-        act[l + 1] = (W * act[l]).colwise() + b;
+        act[l + 1].noalias() = W * act[l];
+        act[l + 1].colwise() += b;
         if (l + 1 < L) act[l + 1] = act[l + 1].unaryExpr([](double z) { return sigmoid(z); });
     }
     // d(sum of squared errors)/d(net output) = 2*(out - y).
-    Eigen::MatrixXd delta = act[L] - yn.segment(c0, n).transpose();
-    const double sse = delta.squaredNorm();
-    delta *= 2.0;
-    grad.assign(params_.size(), 0.0);
+    Eigen::MatrixXd& out_delta = ch.delta[L - 1];
+    out_delta = act[L] - ws.yn.segment(ch.c0, n).transpose();
+    const double sse = out_delta.squaredNorm();
+    out_delta *= 2.0;
+    std::vector<double>& grad = ch.grad;
+    std::fill(grad.begin(), grad.end(), 0.0);
     for (std::size_t l = L; l-- > 0;) {
+        const Eigen::MatrixXd& delta = ch.delta[l];
         MatMap gW(&grad[wOffset(l)], cfg_.layers[l + 1], cfg_.layers[l]);
         Eigen::Map<Eigen::VectorXd> gb(&grad[bOffset(l)], cfg_.layers[l + 1]);
         gW.noalias() = delta * act[l].transpose();
         gb = delta.rowwise().sum();
         if (l > 0) {
             CMatMap W(&params_[wOffset(l)], cfg_.layers[l + 1], cfg_.layers[l]);
-            Eigen::MatrixXd back = W.transpose() * delta;
-            delta = back.cwiseProduct(act[l].cwiseProduct((1.0 - act[l].array()).matrix()));
+            ch.back.noalias() = W.transpose() * delta;
+            ch.delta[l - 1] = ch.back.cwiseProduct(act[l].cwiseProduct((1.0 - act[l].array()).matrix()));
         }
     }
     return sse;
 }
 
-double MlpValue::lossAndGradient(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
-                                 std::vector<double>& grad, int threads) const {
-    const Eigen::MatrixXd Xt = X.transpose();
-    const Eigen::VectorXd yn = (y.array() - cfg_.output_offset) / cfg_.output_scale;
-    const Eigen::Index N = X.rows();
-    threads = std::max(1, std::min<int>(threads, static_cast<int>(N / 256) + 1));
-    std::vector<std::vector<double>> g(static_cast<std::size_t>(threads));
-    std::vector<double> sse(static_cast<std::size_t>(threads), 0.0);
-    auto work = [&](int t) {
-        const Eigen::Index c0 = N * t / threads, c1 = N * (t + 1) / threads;
-        sse[static_cast<std::size_t>(t)] = chunkGradient(Xt, yn, c0, c1, g[static_cast<std::size_t>(t)]);
-    };
+double MlpValue::gradient(GradWorkspace& ws, std::vector<double>& grad) const {
+    const auto threads = ws.chunks.size();
+    auto work = [&](std::size_t t) { ws.chunks[t].sse = chunkGradient(ws, t); };
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
     work(0);
     for (auto& th : pool) th.join();
     // Summed in chunk order so the result depends only on the thread count.
     grad.assign(params_.size(), 0.0);
     double total = 0.0;
     const double s2 = cfg_.output_scale * cfg_.output_scale;
-    for (int t = 0; t < threads; ++t) {
-        total += sse[static_cast<std::size_t>(t)];
-        for (std::size_t i = 0; i < grad.size(); ++i) grad[i] += g[static_cast<std::size_t>(t)][i];
+    for (const MlpChunk& ch : ws.chunks) {
+        total += ch.sse;
+        for (std::size_t i = 0; i < grad.size(); ++i) grad[i] += ch.grad[i];
     }
-    for (double& v : grad) v *= s2 / static_cast<double>(N);
-    return total * s2 / static_cast<double>(N);
+    const auto N = static_cast<double>(ws.n);
+    for (double& v : grad) v *= s2 / N;
+    return total * s2 / N;
+}
+
+double MlpValue::lossAndGradient(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                 std::vector<double>& grad, int threads) const {
+    GradWorkspace ws = makeWorkspace(X, y, threads);
+    return gradient(ws, grad);
 }
 
 FitReport MlpValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const FitOptions& opt) {
     FitReport rep;
     if (X.rows() == 0) return rep;
     std::vector<double> grad;
-    double loss = lossAndGradient(X, y, grad, opt.threads);
+    GradWorkspace ws = makeWorkspace(X, y, opt.threads);
+    double loss = gradient(ws, grad);
     rep.initial_mse = loss;
     for (int e = 0; e < opt.epochs; ++e) {
         if (opt.stop && opt.stop()) break;
@@ -258,7 +303,7 @@ FitReport MlpValue::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, cons
             prev_grad_[i] = grad[i];
         }
         rep.epochs = e + 1;
-        loss = lossAndGradient(X, y, grad, opt.threads);
+        loss = gradient(ws, grad);
         if (loss <= opt.target_mse) break;
     }
     rep.final_mse = loss;

@@ -58,9 +58,15 @@ public:
     void setRprop(RpropParams p) { rprop_ = p; }
 
 private:
-    /// Sum of squared errors (scaled net units) and gradient over columns [c0, c1) of Xt.
-    double chunkGradient(const Eigen::MatrixXd& Xt, const Eigen::VectorXd& yn, Eigen::Index c0,
-                         Eigen::Index c1, std::vector<double>& grad) const;
+    /// The buffers of the gradient on one (X, y), made once per fit: every epoch reuses them, so
+    /// the epochs allocate nothing (a fresh set per epoch was a third of a fitted-VI run, in
+    /// page faults).
+    struct GradWorkspace;
+    GradWorkspace makeWorkspace(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, int threads) const;
+    /// lossAndGradient over the workspace's (X, y).
+    double gradient(GradWorkspace& ws, std::vector<double>& grad) const;
+    /// Sum of squared errors (scaled net units) and gradient over chunk t of the workspace.
+    double chunkGradient(GradWorkspace& ws, std::size_t t) const;
     std::size_t wOffset(std::size_t l) const { return offsets_[l]; }
     std::size_t bOffset(std::size_t l) const {
         return offsets_[l] + static_cast<std::size_t>(cfg_.layers[l + 1] * cfg_.layers[l]);
