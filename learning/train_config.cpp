@@ -257,6 +257,9 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
     r.read("algorithm", "first_epochs", c.first_epochs, atLeast(0));
     r.read("schedule", "episodes", c.episodes, atLeast(1));
     r.read("schedule", "episodes_per_iteration", c.episodes_per_iteration, atLeast(1));
+    r.read("schedule", "large_from", c.large_from, atLeast(0));
+    r.read("schedule", "large_episodes_per_iteration", c.large_episodes_per_iteration, atLeast(1));
+    r.read("schedule", "large_buffer_states", c.large_buffer_states, atLeast(1));
     r.read("schedule", "eval_every", c.eval_every, atLeast(1));
     r.read("schedule", "eval_count", c.eval_count, atLeast(1));
     r.read("schedule", "eval_seed", c.eval_seed);
@@ -284,8 +287,30 @@ TrainConfig parseTrainConfig(const std::string& text, const std::string& origin)
         r.failAt("algorithm", "random_dist_max", "must not be below random_dist_min");
     if (c.sampler.active_share + c.sampler.weak_share > 1.0)
         r.failAt("weak", "share", "[active] share + [weak] share must not exceed 1");
+    if (c.large_from > 0 && c.large_episodes_per_iteration == 0)
+        r.failAt("schedule", "large_from", "needs large_episodes_per_iteration");
+    if (c.large_from == 0 && (c.large_episodes_per_iteration > 0 || c.large_buffer_states > 0))
+        r.failAt("schedule", "large_episodes_per_iteration", "needs large_from (the episode count it starts at)");
+    if (c.large_buffer_states > 0 && c.large_buffer_states < c.buffer_states)
+        r.failAt("schedule", "large_buffer_states", "must not be below [algorithm] buffer_states (the buffer only grows)");
     if (c.algorithm == "api") c.teacher = "mb";  // policy iteration starts from MB by definition
     return c;
+}
+
+int iterationEpisodes(const TrainConfig& cfg, std::int64_t done) {
+    return cfg.large_from > 0 && done >= cfg.large_from ? cfg.large_episodes_per_iteration
+                                                         : cfg.episodes_per_iteration;
+}
+
+std::size_t bufferCapacity(const TrainConfig& cfg, std::int64_t done) {
+    return cfg.large_from > 0 && done >= cfg.large_from && cfg.large_buffer_states > 0 ? cfg.large_buffer_states
+                                                                                       : cfg.buffer_states;
+}
+
+std::int64_t iterationsLeft(const TrainConfig& cfg, std::int64_t done) {
+    std::int64_t n = 0;
+    for (; done < cfg.episodes; ++n) done += iterationEpisodes(cfg, done);
+    return n;
 }
 
 TrainConfig loadTrainConfig(const std::string& path) {

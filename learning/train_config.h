@@ -63,6 +63,12 @@ struct TrainConfig {
     // [schedule]
     std::int64_t episodes = 10000;
     int episodes_per_iteration = 1000;
+    /// fvi/api: from this many episodes on (0: never) iterations have
+    /// large_episodes_per_iteration episodes and the state buffer holds large_buffer_states
+    /// (0: buffer_states): few large fits instead of many small ones, for long schedules.
+    std::int64_t large_from = 0;
+    int large_episodes_per_iteration = 0;
+    std::size_t large_buffer_states = 0;
     int eval_every = 1;            ///< iterations between held-out evaluations
     int eval_count = 300;
     std::uint64_t eval_seed = 777;  ///< held-out set: canonical draws with this seed
@@ -81,6 +87,14 @@ struct TrainConfig {
 
     std::string source_text;  ///< the TOML text, stored with the run to check a resume
 };
+
+/// Episodes of the iteration that starts after `done` episodes (the large_from schedule; the
+/// last iteration is cut at cfg.episodes by the trainer).
+int iterationEpisodes(const TrainConfig& cfg, std::int64_t done);
+/// Capacity of the state buffer during the iteration that starts after `done` episodes.
+std::size_t bufferCapacity(const TrainConfig& cfg, std::int64_t done);
+/// Iterations from `done` episodes to the end of the schedule.
+std::int64_t iterationsLeft(const TrainConfig& cfg, std::int64_t done);
 
 /// Parses a TOML config; throws std::runtime_error "FILE:LINE: [section] key: problem" on bad
 /// input (start-up only): an empty file, an unknown section or key (the message lists the

@@ -365,8 +365,9 @@ void Trainer::updateTd1(const std::vector<TrainingEpisode>& eps) {
 double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     // Fitted value iteration: a ring buffer of visited states; every iteration recomputes each
     // state's one-step lookahead backup under the current V and refits V to them in batch.
+    const std::size_t capacity = bufferCapacity(cfg_, st_.episodes);
     auto push = [&](const BufferEntry& e) {
-        if (buffer_.size() < cfg_.buffer_states) {
+        if (buffer_.size() < capacity) {
             buffer_.push_back(e);
         } else {
             buffer_[buffer_next_] = e;
@@ -376,7 +377,7 @@ double Trainer::updateFvi(const std::vector<TrainingEpisode>& eps) {
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<std::size_t> added;  // slots written this iteration (teacher returns below)
     auto pushAt = [&](const BufferEntry& e) {
-        added.push_back(buffer_.size() < cfg_.buffer_states ? buffer_.size() : buffer_next_);
+        added.push_back(buffer_.size() < capacity ? buffer_.size() : buffer_next_);
         push(e);
     };
     const bool api = cfg_.algorithm == "api";
@@ -481,7 +482,7 @@ void Trainer::probeWeak() {
 bool Trainer::iterate() {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t n =
-        std::min<std::int64_t>(cfg_.episodes_per_iteration, cfg_.episodes - st_.episodes);
+        std::min<std::int64_t>(iterationEpisodes(cfg_, st_.episodes), cfg_.episodes - st_.episodes);
     std::vector<Situation> starts(static_cast<std::size_t>(n));
     std::vector<int> kinds(starts.size());
     parallelFor(starts.size(), cfg_.threads, [&](std::size_t i) {
@@ -563,11 +564,11 @@ void Trainer::startLine() const {
     // run does not look hung.
     if (!opt_.progress) return;
     const std::int64_t left = cfg_.episodes - st_.episodes;
-    const std::int64_t iters = (left + cfg_.episodes_per_iteration - 1) / cfg_.episodes_per_iteration;
+    const std::int64_t iters = iterationsLeft(cfg_, st_.episodes);
     std::fprintf(stderr, "%s iteration %d of %lld: %lld episodes left, %d per iteration; held-out MB %.3f%s",
                  st_.iteration == 0 ? "starting" : "resuming at", st_.iteration + 1,
                  static_cast<long long>(st_.iteration + iters), static_cast<long long>(left),
-                 cfg_.episodes_per_iteration, heldout_mb_, isatty(2) ? "" : "\n");
+                 iterationEpisodes(cfg_, st_.episodes), heldout_mb_, isatty(2) ? "" : "\n");
     std::fflush(stderr);
 }
 

@@ -13,7 +13,8 @@ TEST_F(CliTest, LearnNamesAMisspelledKeyWithItsLineAndTheAcceptedKeys) {
     const auto cfg = file("typo.toml", "name = \"x\"\n[schedule]\nepisodez = 120\n");
     const auto o = runRc2d({"learn", "--config", cfg, "--out", (dir_ / "run").string()});
     expectError(o, "learn", cfg + ":3: unknown key 'episodez' in [schedule]; accepted keys: episodes, "
-                                  "episodes_per_iteration, eval_count, eval_every, eval_seed");
+                                  "episodes_per_iteration, eval_count, eval_every, eval_seed, large_buffer_states, "
+                                  "large_episodes_per_iteration, large_from");
     EXPECT_FALSE(fs::exists(dir_ / "run"));
     expectError(runRc2d({"learn", "--config", file("sec.toml", "[schedul]\nepisodes = 5\n"), "--out", "x"}), "learn",
                 ":1: unknown section [schedul]; accepted sections: [actions], [active], [algorithm]");

@@ -40,7 +40,7 @@ TEST(TrainConfig, EveryShippedConfigReads) {
 TEST(TrainConfig, UnknownKeysAndSectionsAreErrorsListingTheAcceptedOnes) {
     EXPECT_EQ(errorOf("name = \"x\"\n[schedule]\nepisodez = 120\n"),
               "cfg.toml:3: unknown key 'episodez' in [schedule]; accepted keys: episodes, episodes_per_iteration, "
-              "eval_count, eval_every, eval_seed");
+              "eval_count, eval_every, eval_seed, large_buffer_states, large_episodes_per_iteration, large_from");
     EXPECT_EQ(errorOf("[shapeing]\nenabled = true\n"),
               "cfg.toml:1: unknown section [shapeing]; accepted sections: [actions], [active], [algorithm], "
               "[schedule], [shaping], [value], [weak]");
@@ -82,6 +82,27 @@ TEST(TrainConfig, EmptyAndUnparsableTextAreErrors) {
     EXPECT_NE(errorOf("name = \"x\"\n[value\n").find("cfg.toml:2: "), std::string::npos);
     EXPECT_THROW((void)loadTrainConfig("/nonexistent/rc2d.toml"), std::runtime_error);
     EXPECT_THROW((void)loadTrainConfig(RC2D_SOURCE_DIR), std::runtime_error);  // a directory
+}
+
+TEST(TrainConfig, LargeIterationsStartAtLargeFrom) {
+    const auto c = parseTrainConfig("[algorithm]\nkind = \"fvi\"\nbuffer_states = 100\n[schedule]\nepisodes = 1000\n"
+                                    "episodes_per_iteration = 50\nlarge_from = 200\nlarge_episodes_per_iteration = 400\n"
+                                    "large_buffer_states = 300\n",
+                                    "cfg.toml");
+    EXPECT_EQ(iterationEpisodes(c, 0), 50);
+    EXPECT_EQ(iterationEpisodes(c, 150), 50);
+    EXPECT_EQ(iterationEpisodes(c, 200), 400);
+    EXPECT_EQ(bufferCapacity(c, 150), 100U);
+    EXPECT_EQ(bufferCapacity(c, 600), 300U);
+    EXPECT_EQ(iterationsLeft(c, 0), 4 + 2);  // 4 x 50 to 200, then 400 + 400 (the last cut at 1000)
+    const auto plain = parseTrainConfig("[schedule]\nepisodes = 1000\nepisodes_per_iteration = 300\n", "cfg.toml");
+    EXPECT_EQ(iterationEpisodes(plain, 900), 300);
+    EXPECT_EQ(iterationsLeft(plain, 0), 4);
+    EXPECT_EQ(errorOf("[schedule]\nlarge_from = 100\n"),
+              "cfg.toml:2: [schedule] large_from: needs large_episodes_per_iteration");
+    EXPECT_NE(errorOf("[schedule]\nlarge_episodes_per_iteration = 100\n"), "");
+    EXPECT_NE(errorOf("[algorithm]\nbuffer_states = 100\n[schedule]\nlarge_from = 10\n"
+                      "large_episodes_per_iteration = 5\nlarge_buffer_states = 50\n"), "");
 }
 
 }  // namespace
