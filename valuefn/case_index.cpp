@@ -104,9 +104,11 @@ struct CaseIndex::Tree {
     std::unique_ptr<KdTree<-1>> dynamic;
 };
 
-CaseIndex::CaseIndex(int dim) : dim_(std::max(1, dim)), tree_(std::make_unique<Tree>()) {}
+CaseIndex::CaseIndex(int dim)
+    : dim_(std::max(1, dim)), cols_(static_cast<std::size_t>(dim_)), tree_(std::make_unique<Tree>()) {}
 
-CaseIndex::CaseIndex(const CaseIndex& o) : dim_(o.dim_), points_(o.points_), tree_(std::make_unique<Tree>()) {
+CaseIndex::CaseIndex(const CaseIndex& o)
+    : dim_(o.dim_), points_(o.points_), cols_(o.cols_), tree_(std::make_unique<Tree>()) {
     rebuild();  // the tree refers to its owner's points: never shared
 }
 
@@ -114,6 +116,7 @@ CaseIndex& CaseIndex::operator=(const CaseIndex& o) {
     if (this != &o) {
         dim_ = o.dim_;
         points_ = o.points_;
+        cols_ = o.cols_;
         rebuild();
     }
     return *this;
@@ -123,11 +126,17 @@ CaseIndex::~CaseIndex() = default;
 
 void CaseIndex::assign(std::span<const double> points) {
     points_.assign(points.begin(), points.end());
+    const std::size_t d = static_cast<std::size_t>(dim_);
+    for (std::size_t j = 0; j < d; ++j) {
+        cols_[j].clear();
+        for (std::size_t i = j; i < points_.size(); i += d) cols_[j].push_back(points_[i]);
+    }
     rebuild();
 }
 
 void CaseIndex::add(std::span<const double> p) {
     points_.insert(points_.end(), p.begin(), p.begin() + dim_);
+    for (std::size_t j = 0; j < cols_.size(); ++j) cols_[j].push_back(p[j]);
     if (size() - built_ >= rebuildAt(size())) rebuild();
 }
 
@@ -161,7 +170,8 @@ void CaseIndex::nearestSharedPrefix(std::span<const double> prefix, std::span<co
     }
     const std::size_t d = static_cast<std::size_t>(dim_), n = size();
     // Pass 1: the kShortlist points nearest in the shared coordinates by (partial distance²,
-    // index), in a max-heap; the partial sums are dist2's first dim-1 additions.
+    // index), in a max-heap. The partial sums are dist2's first dim-1 additions, in its order,
+    // computed a block of points at a time along the coordinate columns.
     struct Cand {
         double pre;
         std::size_t i;
@@ -169,15 +179,28 @@ void CaseIndex::nearestSharedPrefix(std::span<const double> prefix, std::span<co
     auto less = [](const Cand& a, const Cand& b) { return a.pre < b.pre || (a.pre == b.pre && a.i < b.i); };
     Cand c[kShortlist];
     int m = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double pre = dist2(&points_[i * d], prefix.data(), dim_ - 1);
-        if (m < kShortlist) {
-            c[m++] = {pre, i};
-            std::push_heap(c, c + m, less);
-        } else if (pre < c[0].pre) {  // in index order an equal partial sum never displaces
-            std::pop_heap(c, c + m, less);
-            c[m - 1] = {pre, i};
-            std::push_heap(c, c + m, less);
+    constexpr std::size_t kBlock = 256;
+    double pre[kBlock];
+    for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
+        const std::size_t bn = std::min(kBlock, n - b0);
+        std::fill(pre, pre + bn, 0.0);
+        for (std::size_t j = 0; j + 1 < d; ++j) {
+            const double* col = cols_[j].data() + b0;
+            const double xj = prefix[j];
+            for (std::size_t i = 0; i < bn; ++i) {
+                const double e = col[i] - xj;
+                pre[i] += e * e;
+            }
+        }
+        for (std::size_t i = 0; i < bn; ++i) {
+            if (m < kShortlist) {
+                c[m++] = {pre[i], b0 + i};
+                std::push_heap(c, c + m, less);
+            } else if (pre[i] < c[0].pre) {  // in index order an equal partial sum never displaces
+                std::pop_heap(c, c + m, less);
+                c[m - 1] = {pre[i], b0 + i};
+                std::push_heap(c, c + m, less);
+            }
         }
     }
     // Every point outside the shortlist has a partial sum, so a distance², >= t.
@@ -189,7 +212,7 @@ void CaseIndex::nearestSharedPrefix(std::span<const double> prefix, std::span<co
         double* gd = d2 + g * kMaxK;
         std::size_t* gi = idx + g * kMaxK;
         ExactKnn r(kk, gd, gi);
-        for (int j = 0; j < m; ++j) r.offer(addSquare(c[j].pre, points_[c[j].i * d + d - 1] - a), c[j].i);
+        for (int j = 0; j < m; ++j) r.offer(addSquare(c[j].pre, cols_[d - 1][c[j].i] - a), c[j].i);
         if (gd[kk - 1] < t) {
             counts[g] = r.count();
         } else {  // a point outside the shortlist could still be as near: the tree decides

@@ -72,6 +72,9 @@ private:
 
     int dim_;
     std::vector<double> points_;
+    /// The same points by coordinate (cols_[j][i] = coordinate j of point i): the shared-prefix
+    /// pass runs along them, several points per instruction.
+    std::vector<std::vector<double>> cols_;
     std::size_t built_ = 0;  ///< points [0, built_) are in the tree
     std::unique_ptr<Tree> tree_;
 };
