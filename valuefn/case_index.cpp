@@ -4,6 +4,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -103,9 +104,11 @@ struct CaseIndex::Tree {
     std::unique_ptr<KdTree<-1>> dynamic;
 };
 
-CaseIndex::CaseIndex(int dim) : dim_(std::max(1, dim)), tree_(std::make_unique<Tree>()) {}
+CaseIndex::CaseIndex(int dim)
+    : dim_(std::max(1, dim)), cols_(static_cast<std::size_t>(dim_)), tree_(std::make_unique<Tree>()) {}
 
-CaseIndex::CaseIndex(const CaseIndex& o) : dim_(o.dim_), points_(o.points_), tree_(std::make_unique<Tree>()) {
+CaseIndex::CaseIndex(const CaseIndex& o)
+    : dim_(o.dim_), points_(o.points_), cols_(o.cols_), tree_(std::make_unique<Tree>()) {
     rebuild();  // the tree refers to its owner's points: never shared
 }
 
@@ -113,6 +116,7 @@ CaseIndex& CaseIndex::operator=(const CaseIndex& o) {
     if (this != &o) {
         dim_ = o.dim_;
         points_ = o.points_;
+        cols_ = o.cols_;
         rebuild();
     }
     return *this;
@@ -122,11 +126,17 @@ CaseIndex::~CaseIndex() = default;
 
 void CaseIndex::assign(std::span<const double> points) {
     points_.assign(points.begin(), points.end());
+    const std::size_t d = static_cast<std::size_t>(dim_);
+    for (std::size_t j = 0; j < d; ++j) {
+        cols_[j].clear();
+        for (std::size_t i = j; i < points_.size(); i += d) cols_[j].push_back(points_[i]);
+    }
     rebuild();
 }
 
 void CaseIndex::add(std::span<const double> p) {
     points_.insert(points_.end(), p.begin(), p.begin() + dim_);
+    for (std::size_t j = 0; j < cols_.size(); ++j) cols_[j].push_back(p[j]);
     if (size() - built_ >= rebuildAt(size())) rebuild();
 }
 
@@ -148,6 +158,68 @@ int CaseIndex::nearest(std::span<const double> x, int k, double* d2, std::size_t
     const std::size_t d = static_cast<std::size_t>(dim_);
     for (std::size_t i = built_; i < size(); ++i) r.offer(dist2(&points_[i * d], x.data(), dim_), i);
     return r.count();
+}
+
+void CaseIndex::nearestSharedPrefix(std::span<const double> prefix, std::span<const double> last,
+                                    int k, double* d2, std::size_t* idx, int* counts) const {
+    const int nq = static_cast<int>(std::min<std::size_t>(last.size(), kMaxShared));
+    const int kk = std::min<int>({k, kMaxK, static_cast<int>(size())});
+    if (kk <= 0) {
+        std::fill(counts, counts + nq, 0);
+        return;
+    }
+    const std::size_t d = static_cast<std::size_t>(dim_), n = size();
+    // Pass 1: the kShortlist points nearest in the shared coordinates by (partial distance²,
+    // index), in a max-heap. The partial sums are dist2's first dim-1 additions, in its order,
+    // computed a block of points at a time along the coordinate columns.
+    struct Cand {
+        double pre;
+        std::size_t i;
+    };
+    auto less = [](const Cand& a, const Cand& b) { return a.pre < b.pre || (a.pre == b.pre && a.i < b.i); };
+    Cand c[kShortlist];
+    int m = 0;
+    constexpr std::size_t kBlock = 256;
+    double pre[kBlock];
+    for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
+        const std::size_t bn = std::min(kBlock, n - b0);
+        std::fill(pre, pre + bn, 0.0);
+        for (std::size_t j = 0; j + 1 < d; ++j) {
+            const double* col = cols_[j].data() + b0;
+            const double xj = prefix[j];
+            for (std::size_t i = 0; i < bn; ++i) {
+                const double e = col[i] - xj;
+                pre[i] += e * e;
+            }
+        }
+        for (std::size_t i = 0; i < bn; ++i) {
+            if (m < kShortlist) {
+                c[m++] = {pre[i], b0 + i};
+                std::push_heap(c, c + m, less);
+            } else if (pre[i] < c[0].pre) {  // in index order an equal partial sum never displaces
+                std::pop_heap(c, c + m, less);
+                c[m - 1] = {pre[i], b0 + i};
+                std::push_heap(c, c + m, less);
+            }
+        }
+    }
+    // Every point outside the shortlist has a partial sum, so a distance², >= t.
+    const double t = static_cast<std::size_t>(m) == n ? std::numeric_limits<double>::infinity() : c[0].pre;
+    std::array<double, kMaxSharedDim> x{};
+    std::copy(prefix.begin(), prefix.begin() + (dim_ - 1), x.begin());
+    for (int g = 0; g < nq; ++g) {
+        const double a = last[static_cast<std::size_t>(g)];
+        double* gd = d2 + g * kMaxK;
+        std::size_t* gi = idx + g * kMaxK;
+        ExactKnn r(kk, gd, gi);
+        for (int j = 0; j < m; ++j) r.offer(addSquare(c[j].pre, cols_[d - 1][c[j].i] - a), c[j].i);
+        if (gd[kk - 1] < t) {
+            counts[g] = r.count();
+        } else {  // a point outside the shortlist could still be as near: the tree decides
+            x[d - 1] = a;
+            counts[g] = nearest({x.data(), d}, k, gd, gi);
+        }
+    }
 }
 
 }  // namespace rc2d::valuefn
