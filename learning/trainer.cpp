@@ -20,6 +20,7 @@
 #include "learning/episode_codec.h"
 #include "learning/situations.h"
 #include "valuefn/value_file.h"
+#include "skills/intercept/intercept_env.h"
 #include "skills/intercept/mb_policy.h"
 
 namespace rc2d::learn {
@@ -105,13 +106,8 @@ int mbRollout(const ph::Model& nf, const skills::SimState& s, int* turns) {
     skills::InterceptEnv env(nf, rng);
     env.reset(s);
     int t = 0;
-    while (!env.done()) {
-        ctx.self = env.state().self;
-        ctx.ball = env.state().ball;
-        const auto cmd = mb.decide(ctx).command;
-        t += std::holds_alternative<ph::Turn>(cmd);
-        env.step(cmd);
-    }
+    skills::playEpisode(env, mb, ctx,
+                        [&t](const ph::BodyCommand& cmd) { t += std::holds_alternative<ph::Turn>(cmd); });
     if (turns) *turns = t;
     return env.cycles();
 }

@@ -105,13 +105,21 @@ private:
 /// Plays the episode in `env` (already reset) to its end with `policy`: each cycle the policy
 /// decides from `ctx` (its model, action set and world) with the current state's self and ball.
 /// The one loop for a policy's episode where nothing else is recorded (learn::runEpisode also
-/// times decisions and enforces the action set).
-inline void playEpisode(InterceptEnv& env, InterceptPolicy& policy, InterceptContext ctx) {
+/// times decisions and enforces the action set); `on_command` sees each command before it is
+/// stepped (MB's labels count its turns).
+template <class OnCommand>
+void playEpisode(InterceptEnv& env, InterceptPolicy& policy, InterceptContext ctx,
+                 OnCommand&& on_command) {
     while (!env.done()) {
         ctx.self = env.state().self;
         ctx.ball = env.state().ball;
-        env.step(policy.decide(ctx).command);
+        const physics::BodyCommand cmd = policy.decide(ctx).command;
+        on_command(cmd);
+        env.step(cmd);
     }
+}
+inline void playEpisode(InterceptEnv& env, InterceptPolicy& policy, InterceptContext ctx) {
+    playEpisode(env, policy, ctx, [](const physics::BodyCommand&) {});
 }
 
 /// An episode of `rule` (a callable (SimState, cycle) -> BodyCommand) from s with at most

@@ -26,11 +26,7 @@ TEST(NoisyFinetune, MbLabelIsTheNoiseFreeEpisodeWithoutNoiseAndVariesWithIt) {
         ph::Rng rng(0);
         skills::InterceptEnv env(nf, rng);
         env.reset(s);
-        while (!env.done()) {
-            ctx.self = env.state().self;
-            ctx.ball = env.state().ball;
-            env.step(mb.decide(ctx).command);
-        }
+        skills::playEpisode(env, mb, ctx);
         EXPECT_DOUBLE_EQ(meanNoisyMbCycles(nf, nf, s, 3, 7), env.cycles());
         const double a = meanNoisyMbCycles(noisy, nf, s, 3, 7);
         EXPECT_DOUBLE_EQ(a, meanNoisyMbCycles(noisy, nf, s, 3, 7));  // seeded
