@@ -19,8 +19,6 @@ geom::Vec2 getVec(valuefn::ByteReader& r) {
     return v;
 }
 
-void putDoubleList(valuefn::ByteWriter& w, const std::vector<double>& v) { w.putDoubles(v); }
-
 }  // namespace
 
 void putSimState(valuefn::ByteWriter& w, const skills::SimState& s) {
@@ -119,8 +117,8 @@ void putActionConfig(valuefn::ByteWriter& w, const skills::LearntActionConfig& a
 #endif
     w.put<std::int32_t>(static_cast<std::int32_t>(a.action_set));
     w.put<double>(a.turn_step_deg);
-    putDoubleList(w, a.dash_powers);
-    putDoubleList(w, a.dash_dirs_deg);
+    w.putDoubles(a.dash_powers);
+    w.putDoubles(a.dash_dirs_deg);
     w.put<double>(a.turn_cost_factor);
     w.put<std::int32_t>(a.aimed_turns);
 }

@@ -31,6 +31,7 @@ physics::PlayerState playerStateOf(const physics::Model& m, const SelfView& self
     ps.type_index = std::clamp(self.type_index, 0, std::max(0, static_cast<int>(m.types.size()) - 1));
     ps.goalie = self.goalie;
     ps.capacity = m.server.stamina_capacity;
+    ps.tackle_cycles = self.frozen;  // physics blocks the body slot while it runs
     return ps;
 }
 
